@@ -7,7 +7,7 @@ use crate::aero::{AeroModel, AeroParameters};
 use crate::contact::creep::ContactParameters;
 use crate::contact::geometry::ContactSetup;
 use crate::contact::pair::ProfilePair;
-use crate::contact::table::TableRange;
+use crate::contact::table::{ContactTable, TableRange};
 use crate::simulation::Integrator;
 use crate::track::{CurveGeometry, Track, DEFAULT_RAIL_CENTRE_DISTANCE};
 use crate::vehicle::model::VehicleModel;
@@ -73,6 +73,16 @@ impl Disturbance {
         }
         Ok(())
     }
+}
+
+/// The contact table of a configuration's wheel–rail pair and the inclination its rail
+/// profiles already have (see [`Configuration::contact_table`]).
+#[derive(Debug, Clone)]
+pub struct PairTable {
+    /// The table.
+    pub table: ContactTable,
+    /// Inclination (slope) of the rail profiles as loaded.
+    pub rail_profile_inclination: f64,
 }
 
 /// Everything a run needs besides its inputs (speed and crosswind).
@@ -161,13 +171,30 @@ impl Configuration {
     /// Builds the contact (profiles → table → creep laws) and the vehicle model; relative
     /// profile paths are taken against `base`.
     pub fn build_model(&self, base: &Path) -> Result<VehicleModel, String> {
+        self.build_model_with_table(self.contact_table(base)?)
+    }
+
+    /// The contact table of the profiles, the wheelset geometry and the table range (relative
+    /// profile paths against `base`). It depends on nothing else of the configuration, so one
+    /// table serves every configuration that shares these three parts.
+    pub fn contact_table(&self, base: &Path) -> Result<PairTable, String> {
         self.validate()?;
         let pair = self.profiles.load(base)?;
-        let table = pair.table(&self.wheelset_geometry, self.contact_table)?;
-        let setup = ContactSetup {
+        Ok(PairTable {
+            table: pair.table(&self.wheelset_geometry, self.contact_table)?,
             rail_profile_inclination: pair.rail_profile_inclination,
+        })
+    }
+
+    /// Builds the vehicle model on `table`, which must be [`Configuration::contact_table`] of
+    /// this configuration (or of one with the same profiles, wheelset geometry and range).
+    pub fn build_model_with_table(&self, table: PairTable) -> Result<VehicleModel, String> {
+        self.validate()?;
+        let setup = ContactSetup {
+            rail_profile_inclination: table.rail_profile_inclination,
             ..self.wheelset_geometry
         };
+        let table = table.table;
         let contact =
             WheelRailContact::new(table, &setup, &self.contact).map_err(|e| e.to_string())?;
         VehicleModel::new(

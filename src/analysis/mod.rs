@@ -7,4 +7,5 @@ pub mod modes;
 pub mod oscillation;
 pub mod pairing;
 pub mod path_following;
+pub mod sensitivity;
 pub mod spectrum;

@@ -103,6 +103,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let dynamics = bench_dynamics()?;
     let critical_speeds_all_s = bench_critical_speeds()?;
     let critical_speeds_pairs_s = super::pairing::bench_critical_speeds_pairs()?;
+    let sensitivity_linear_s = super::sensitivity::bench_sensitivity_linear()?;
     let fmu = measure_step_overhead(&OverheadSettings::default())?;
 
     if args.json {
@@ -120,6 +121,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             "fmu_master_step_overhead_pct": round(fmu.master_overhead_pct, 2),
             "critical_speeds_all_s": round(critical_speeds_all_s, 2),
             "critical_speeds_pairs_s": round(critical_speeds_pairs_s, 2),
+            "sensitivity_linear_s": round(sensitivity_linear_s, 2),
         })));
         println!("{}", serde_json::Value::Object(object));
     } else {
@@ -137,6 +139,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         );
         println!(
             "pairing, all built-in pairs, straight and curve: {critical_speeds_pairs_s:8.2} s"
+        );
+        println!(
+            "sensitivity --linear-only, nine cases × every unknown: {sensitivity_linear_s:8.2} s"
         );
     }
     Ok(())

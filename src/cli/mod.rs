@@ -5,6 +5,7 @@ mod bench;
 mod contact;
 mod csv;
 mod pairing;
+mod sensitivity;
 mod simulate;
 mod stability;
 
@@ -15,6 +16,7 @@ use std::process::ExitCode;
 pub use bench::BenchArgs;
 pub use contact::{ConicityArgs, ContactArgs, PairArgs};
 pub use pairing::{PairOption, PairingArgs};
+pub use sensitivity::SensitivityArgs;
 pub use simulate::SimulateArgs;
 pub use stability::{BifurcationArgs, CaseArgs, CriticalSpeedArgs, SpeedCaseArgs};
 
@@ -59,6 +61,10 @@ enum Command {
     /// pairs, straight track and the paper's curve: CSV, table and a PNG plot of v_n and v_h
     /// against tan γe at 3 mm with the conicity limit for --limit-speed.
     Pairing(PairingArgs),
+    /// Sensitivity of the critical speeds (linear for every case, v_h and v_n for no-aero and
+    /// straight-no-aero) to each value the paper does not give, varied over a plausible range:
+    /// CSV, table and tornado diagrams (PNG).
+    Sensitivity(SensitivityArgs),
     /// Measure the speed of the building blocks (release build; figures, not assertions).
     Bench(BenchArgs),
 }
@@ -114,6 +120,7 @@ pub fn main() -> ExitCode {
         Command::Study(args) => study(&args),
         Command::Bench(args) => bench::run(&args),
         Command::Pairing(args) => pairing::run(&args),
+        Command::Sensitivity(args) => sensitivity::run(&args),
         Command::CriticalSpeed(args) => stability::run_critical_speed(&args),
         Command::Bifurcation(args) => stability::run_bifurcation(&args),
         Command::LimitCycle(args) => stability::run_limit_cycle(&args),

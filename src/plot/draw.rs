@@ -9,7 +9,9 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::axis::{self, Extent, Interval};
-use super::{Figure, Panel, PlotError, Series, SeriesStyle, FONT_FAMILY, PALETTE};
+use super::{
+    Figure, Panel, PlotError, PointText, Series, SeriesStyle, BAR_HALF_HEIGHT, FONT_FAMILY, PALETTE,
+};
 
 /// A drawing area of the in-memory bitmap, in pixel coordinates.
 type Area<'a> = DrawingArea<BitMapBackend<'a, RGBPixel>, Shift>;
@@ -128,6 +130,15 @@ fn panel_ranges(panel: &Panel, name: &str) -> Result<(Interval, Interval), PlotE
         }
         if series.style == SeriesStyle::Stems && has_points {
             y_extent.include(0.0);
+        }
+        if series.style == SeriesStyle::HorizontalBars && has_points {
+            x_extent.include(0.0);
+            y_extent.include(
+                series.points.iter().map(|p| p.1).fold(f64::NAN, f64::min) - BAR_HALF_HEIGHT,
+            );
+            y_extent.include(
+                series.points.iter().map(|p| p.1).fold(f64::NAN, f64::max) + BAR_HALF_HEIGHT,
+            );
         }
     }
     for marker in &panel.markers {
@@ -260,10 +271,25 @@ fn draw_panel(
         .map_err(&failed)?;
     }
 
+    for text in &panel.texts {
+        if !(x_range.contains(text.x) && y_range.contains(text.y)) {
+            continue;
+        }
+        let element = EmptyElement::at((text.x, text.y))
+            + Text::new(
+                text.text.clone(),
+                (metrics.margin as i32 / 2, -(metrics.tick as i32) / 2),
+                font(metrics.tick).color(&BLACK),
+            );
+        chart
+            .draw_series(std::iter::once(element))
+            .map_err(&failed)?;
+    }
+
     if show_legend {
         chart
             .configure_series_labels()
-            .position(legend_corner(&panel.series, x_range, y_range))
+            .position(legend_corner(&panel.series, &panel.texts, x_range, y_range))
             .margin((0.5 * metrics.legend).round() as u32)
             .legend_area_size(metrics.legend_key as u32 + 6)
             .label_font(font(metrics.legend).color(&BLACK))
@@ -309,7 +335,7 @@ fn draw_series<'a>(
             .filter(|&&point| axis::plottable_point(point))
             .filter_map(|&(x, y)| axis::clip_segment((x, 0.0), (x, y), x_range, y_range))
             .collect(),
-        SeriesStyle::Markers => Vec::new(),
+        SeriesStyle::Markers | SeriesStyle::HorizontalBars => Vec::new(),
     };
     let segment_elements = segments
         .into_iter()
@@ -322,8 +348,29 @@ fn draw_series<'a>(
         })
         .map(move |&point| Circle::new(point, radius, fill));
 
+    let bars = series
+        .points
+        .iter()
+        .filter(|&&point| axis::plottable_point(point))
+        .filter_map(move |&(x, y)| {
+            let low = axis::clip_segment(
+                (0.0, y - BAR_HALF_HEIGHT),
+                (x, y - BAR_HALF_HEIGHT),
+                x_range,
+                y_range,
+            )?;
+            let high = axis::clip_segment(
+                (0.0, y + BAR_HALF_HEIGHT),
+                (x, y + BAR_HALF_HEIGHT),
+                x_range,
+                y_range,
+            )?;
+            Some(Rectangle::new([low.0, high.1], fill))
+        });
+
     let annotation = match series.style {
         SeriesStyle::Line | SeriesStyle::Stems => chart.draw_series(segment_elements)?,
+        SeriesStyle::HorizontalBars => chart.draw_series(bars)?,
         SeriesStyle::Markers => chart.draw_series(markers)?,
         SeriesStyle::LineAndMarkers => {
             chart.draw_series(segment_elements)?;
@@ -348,6 +395,11 @@ fn draw_series<'a>(
                     + Circle::new((key / 2, 0), radius, fill)
             });
         }
+        SeriesStyle::HorizontalBars => {
+            annotation.legend(move |(x, y)| {
+                Rectangle::new([(x, y - key / 4), (x + key, y + key / 4)], fill)
+            });
+        }
         SeriesStyle::Stems => {
             annotation.legend(move |(x, y)| {
                 PathElement::new(
@@ -360,9 +412,14 @@ fn draw_series<'a>(
     Ok(())
 }
 
-/// The legend corner with the fewest data points under it (ties: upper right, upper left,
+/// The legend corner with the fewest data points and texts under it (ties: upper right, upper left,
 /// lower right, lower left).
-fn legend_corner(series: &[Series], x_range: Interval, y_range: Interval) -> SeriesLabelPosition {
+fn legend_corner(
+    series: &[Series],
+    texts: &[PointText],
+    x_range: Interval,
+    y_range: Interval,
+) -> SeriesLabelPosition {
     let corners = [
         SeriesLabelPosition::UpperRight,
         SeriesLabelPosition::UpperLeft,
@@ -370,7 +427,12 @@ fn legend_corner(series: &[Series], x_range: Interval, y_range: Interval) -> Ser
         SeriesLabelPosition::LowerLeft,
     ];
     let mut counts = [0usize; 4];
-    for &(x, y) in series.iter().flat_map(|s| s.points.iter()) {
+    let texts = texts.iter().map(|t| (t.x, t.y));
+    for (x, y) in series
+        .iter()
+        .flat_map(|s| s.points.iter().copied())
+        .chain(texts)
+    {
         if !x_range.contains(x) || !y_range.contains(y) {
             continue;
         }

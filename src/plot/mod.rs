@@ -72,7 +72,14 @@ pub enum SeriesStyle {
     LineAndMarkers,
     /// A vertical line from y = 0 to each point (for spectra); the y range always includes 0.
     Stems,
+    /// A horizontal bar from x = 0 to each point, [`BAR_HALF_HEIGHT`] above and below its y (for
+    /// tornado diagrams); the x range always includes 0.
+    HorizontalBars,
 }
+
+/// Half the height of a bar of [`SeriesStyle::HorizontalBars`], in y units: bars at whole
+/// numbers leave a gap between neighbours.
+pub const BAR_HALF_HEIGHT: f64 = 0.3;
 
 /// One data set of a panel.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -123,6 +130,20 @@ pub struct Panel {
     pub y_range: Option<(f64, f64)>,
     /// Vertical marker lines, drawn dashed in grey.
     pub markers: Vec<MarkerLine>,
+    /// Texts written at points of the chart (for example the names of the bars of a tornado
+    /// diagram); a text whose point lies outside the ranges is not drawn.
+    pub texts: Vec<PointText>,
+}
+
+/// A text written in a panel, its left end at a point given in the panel's units.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PointText {
+    /// x of the text's left end.
+    pub x: f64,
+    /// y of the text's vertical centre.
+    pub y: f64,
+    /// The text.
+    pub text: String,
 }
 
 impl Panel {
