@@ -12,8 +12,10 @@
 //! * `z` is positive **upward**. SIMPACK profile files measure `z` downward (in the S1002 file
 //!   the flange has the largest `z`, like the height function F(S) of the S1002 definition in
 //!   UIC 510-2 / EN 13715), so their `z` is negated. The plain `y z` tables of EN 15302 Annex D
-//!   already have `z` upward and are taken as they are. [`Profile::source_frame`] records which
-//!   frame the file used.
+//!   already have `z` upward and are taken as they are. Analytic section tables give the
+//!   radial `F` positive outward (towards a larger wheel radius, the flange tip at `F = +28`
+//!   mm for LMA and S1002), so `z = −F`. [`Profile::source_frame`] records which frame the
+//!   file used.
 //!
 //! With `z` upward a wheel profile has its flange tip as the lowest point and a rail profile its
 //! running surface (head top) as the highest point.
@@ -22,8 +24,13 @@
 //!
 //! * [`parse_simpack`]: SIMPACK rail/wheel profile text files (`.prr` rail, `.prw` wheel).
 //! * [`parse_yz_table_mm`]: plain two-column `y z` tables in millimetres.
-//! * [`read_profile`]: reads a file and chooses the reader by its extension.
-//! * [`builtin`]: the profiles shipped in `resources/` (S1002, UIC60 1:40, EN 15302 Annex D).
+//! * [`parse_analytic_sections`]: analytic wheel profiles, tables of arcs and lines in
+//!   millimetres with the radial `F` outward (format in [`analytic`]). The profile keeps its
+//!   sections ([`Profile::analytic`]) for exact evaluation; its points are sampled from them.
+//! * [`read_profile`]: reads a file and chooses the reader by its extension (SIMPACK) or its
+//!   content (section table or `y z` table).
+//! * [`builtin`]: the profiles shipped in `resources/` (S1002, LMA, UIC60 1:40, EN 15302
+//!   Annex D).
 //!
 //! # Validation
 //!
@@ -33,6 +40,7 @@
 //! larger than [`MAX_GAP_M`] between consecutive points, and a width (`y` range) between
 //! [`MIN_WIDTH_M`] and [`MAX_WIDTH_M`].
 
+pub mod analytic;
 pub mod builtin;
 mod simpack;
 mod table;
@@ -41,6 +49,7 @@ mod validate;
 use std::fmt;
 use std::path::Path;
 
+pub use analytic::{parse_analytic_sections, AnalyticProfile};
 pub use simpack::parse_simpack;
 pub use table::parse_yz_table_mm;
 
@@ -90,6 +99,9 @@ pub enum SourceFrame {
     TableMmZUp,
     /// Points handed to [`Profile::from_points`], already in metres with `z` upward.
     MetresZUp,
+    /// Analytic section table ([`analytic`]) in millimetres with the radial `F` positive
+    /// outward (towards a larger wheel radius); `z = −F`.
+    AnalyticSectionsMm,
 }
 
 impl fmt::Display for SourceFrame {
@@ -100,6 +112,9 @@ impl fmt::Display for SourceFrame {
             }
             SourceFrame::TableMmZUp => write!(f, "y z table in mm, z upward"),
             SourceFrame::MetresZUp => write!(f, "points in metres, z upward"),
+            SourceFrame::AnalyticSectionsMm => {
+                write!(f, "analytic sections in mm, F outward (z = -F)")
+            }
         }
     }
 }
@@ -115,6 +130,8 @@ pub struct Profile {
     source_frame: SourceFrame,
     y: Vec<f64>,
     z: Vec<f64>,
+    /// The arcs and lines the points were sampled from, for profiles read from a section table.
+    analytic: Option<AnalyticProfile>,
 }
 
 impl Profile {
@@ -187,6 +204,13 @@ impl Profile {
     pub fn source_frame(&self) -> SourceFrame {
         self.source_frame
     }
+
+    /// The analytic sections of a profile read from a section table
+    /// ([`parse_analytic_sections`]), which the points were sampled from; `None` for a
+    /// profile given by points.
+    pub fn analytic(&self) -> Option<&AnalyticProfile> {
+        self.analytic.as_ref()
+    }
 }
 
 /// Error while reading or validating a profile.
@@ -240,8 +264,10 @@ impl std::error::Error for ProfileError {}
 /// Reads a profile file.
 ///
 /// Files ending in `.prw` (wheel) or `.prr` (rail), in any letter case, are read as SIMPACK
-/// profiles ([`parse_simpack`]); any other file as a plain `y z` table in millimetres
-/// ([`parse_yz_table_mm`]). For SIMPACK files the extension gives the kind when the header has
+/// profiles ([`parse_simpack`]). Any other file is recognised by its content: when its first
+/// line that is not blank or a comment has a fourth field starting with a letter (the kind
+/// `arc`/`line`), it is an analytic section table ([`parse_analytic_sections`]), otherwise a
+/// plain `y z` table in millimetres ([`parse_yz_table_mm`]). For SIMPACK files the extension gives the kind when the header has
 /// no `type`, and a header `type` contradicting the extension is an error. Bytes that are not
 /// valid UTF-8 are replaced (they can only matter in comments; elsewhere they make the line
 /// invalid). Files larger than [`MAX_FILE_BYTES`] are rejected.
@@ -282,6 +308,9 @@ pub fn read_profile(path: &Path) -> Result<Profile, ProfileError> {
     };
     match kind_from_extension {
         Some(expected) => simpack::parse_expecting(&text, &source, Some(expected)),
+        None if analytic::looks_like_section_table(&text) => {
+            parse_analytic_sections(&text, &source)
+        }
         None => parse_yz_table_mm(&text, &source),
     }
 }

@@ -181,6 +181,7 @@ pub(super) fn build_profile(
         source_frame: origin.frame,
         y: points.iter().map(|p| p.y).collect(),
         z: points.iter().map(|p| p.z).collect(),
+        analytic: None,
     })
 }
 
