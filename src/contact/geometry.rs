@@ -39,7 +39,11 @@
 //! of a smooth curve. Where wheel and rail are nearly conformal, as the worn tread of wheel A on
 //! the rail crown, this makes the contact point hop along the tread in small jumps, which are
 //! kept like every other jump; the equivalent conicity is not affected beyond the standard's
-//! tolerance.) For a trial roll `φ`, each side's wheel profile is moved rigidly with
+//! tolerance.) A wheel profile defined by arcs and lines ([`crate::profile::analytic`], the
+//! builtin LMA) is not interpolated: its heights, slopes and curvatures (`±1/R` on the arcs,
+//! 0 on the lines) are evaluated exactly from the sections, and its outer ends are mounted only
+//! where they are no steeper than 80° (as the rail flanks; the vertical tangent of the
+//! flange back faces away from the rail). For a trial roll `φ`, each side's wheel profile is moved rigidly with
 //! the axle and the axle height at which the wheel just touches its rail is the largest vertical
 //! interference over the wheel coordinate. For rigid bodies approaching each other vertically
 //! this is exact: the first point to touch is where the vertical gap is smallest, and there the
@@ -50,7 +54,7 @@
 
 use super::elastic::{ContactModel, QuasiElasticSample, QuasiElasticSolver, SolveGuess};
 use super::spline::CubicSpline;
-use crate::profile::Profile;
+use crate::profile::{AnalyticProfile, Profile};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -279,9 +283,46 @@ pub struct WheelsetContact {
     pub right: SideContact,
 }
 
+/// The curve of a mounted wheel profile: the spline through its points, or the exact arcs and
+/// lines of an analytic profile on the part of its range that is mounted.
+enum WheelCurve {
+    Spline(CubicSpline),
+    Analytic {
+        sections: AnalyticProfile,
+        domain: (f64, f64),
+    },
+}
+
+impl WheelCurve {
+    /// The wheel coordinates the curve is evaluated on, m.
+    fn domain(&self) -> (f64, f64) {
+        match self {
+            WheelCurve::Spline(spline) => spline.domain(),
+            WheelCurve::Analytic { domain, .. } => *domain,
+        }
+    }
+
+    /// Height, slope and second derivative at `u`.
+    fn evaluate(&self, u: f64) -> [f64; 3] {
+        match self {
+            WheelCurve::Spline(spline) => spline.evaluate(u),
+            WheelCurve::Analytic { sections, .. } => sections.evaluate(u),
+        }
+    }
+
+    /// Transverse curvature at `u` (convex positive), 1/m, from the slope `dz` and second
+    /// derivative `ddz` there for a spline, exactly (`±1/R`, 0) for analytic sections.
+    fn curvature(&self, u: f64, dz: f64, ddz: f64) -> f64 {
+        match self {
+            WheelCurve::Spline(_) => ddz / (1.0 + dz * dz).powf(1.5),
+            WheelCurve::Analytic { sections, .. } => sections.curvature(u),
+        }
+    }
+}
+
 /// A wheel profile mounted on the wheelset.
 struct MountedWheel {
-    profile: CubicSpline,
+    profile: WheelCurve,
     /// Wheel coordinate grid for the first search, with the profile height at each node.
     grid: Vec<(f64, f64)>,
     /// The grid refined once (node `2i` is grid node `i`) for the quasi-elastic integration:
@@ -785,7 +826,7 @@ impl Side {
             contact_angle: rail_slope.atan(),
             wheel_position: u,
             rail_position: v,
-            wheel_curvature: ddz / (1.0 + dz * dz).powf(1.5),
+            wheel_curvature: self.wheel.profile.curvature(u, dz, ddz),
             rail_curvature: -rail_curv / (1.0 + rail_slope * rail_slope).powf(1.5),
         }
     }
@@ -796,15 +837,30 @@ fn mount_wheel(
     tape_circle_radius: f64,
     tape_circle_lateral: f64,
 ) -> Result<MountedWheel, GeometryError> {
-    let spline = CubicSpline::new(profile.y(), profile.z())
-        .map_err(|e| GeometryError::Profile(format!("wheel {}: {e}", profile.name())))?;
-    let (low, high) = spline.domain();
+    let curve = match profile.analytic() {
+        Some(sections) => WheelCurve::Analytic {
+            sections: sections.clone(),
+            domain: sections
+                .range_no_steeper_than(MAX_WHEEL_FLANK_SLOPE)
+                .ok_or_else(|| {
+                    GeometryError::Profile(format!(
+                        "wheel {}: no part of the profile is flatter than 80°",
+                        profile.name()
+                    ))
+                })?,
+        },
+        None => WheelCurve::Spline(
+            CubicSpline::new(profile.y(), profile.z())
+                .map_err(|e| GeometryError::Profile(format!("wheel {}: {e}", profile.name())))?,
+        ),
+    };
+    let (low, high) = curve.domain();
     let nodes = ((high - low) / SEARCH_STEP).ceil() as usize;
     let fine_grid: Vec<[f64; 4]> = (0..=2 * nodes)
         .map(|i| {
             let u = low + (high - low) * i as f64 / (2 * nodes) as f64;
-            let [z, dz, ddz] = spline.evaluate(u);
-            [u, z, dz, ddz / (1.0 + dz * dz).powf(1.5)]
+            let [z, dz, ddz] = curve.evaluate(u);
+            [u, z, dz, curve.curvature(u, dz, ddz)]
         })
         .collect();
     let grid = fine_grid.iter().step_by(2).map(|n| (n[0], n[1])).collect();
@@ -817,7 +873,7 @@ fn mount_wheel(
         })
         .collect();
     Ok(MountedWheel {
-        profile: spline,
+        profile: curve,
         grid,
         fine_grid,
         refined,
@@ -829,6 +885,11 @@ fn mount_wheel(
 /// Slope |dz/dy| beyond which a rail flank is trimmed off the placed profile: tan 80°, above
 /// the steepest wheel flank that can carry contact (S1002: 70°, EN 13715).
 const MAX_RAIL_FLANK_SLOPE: f64 = 5.671_281_819_617_709;
+
+/// An analytic wheel profile is mounted only where its outer ends are no steeper than this
+/// slope (tan 80°, as the rail flanks): beyond it lies the flange back, facing away from the
+/// rail, whose vertical tangent has no finite slope.
+const MAX_WHEEL_FLANK_SLOPE: f64 = MAX_RAIL_FLANK_SLOPE;
 
 /// Trimming keeps the rail at least this much below the gauge measuring depth, m.
 const RAIL_TRIM_MARGIN: f64 = 1e-3;
