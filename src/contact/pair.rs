@@ -8,7 +8,7 @@ use super::geometry::{
 };
 use super::table::{ContactTable, TableRange};
 use crate::profile::builtin::{
-    en15302_rail_s_uic519a, en15302_wheel, s1002_wheel, uic60_rail_1in40, En15302Wheel,
+    en15302_rail_s_uic519a, en15302_wheel, lma_wheel, s1002_wheel, uic60_rail_1in40, En15302Wheel,
 };
 use crate::profile::{read_profile, Profile};
 use serde::{Deserialize, Serialize};
@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 
 /// Names of the profiles shipped with railhunt, accepted wherever a profile file is asked for.
 pub const BUILTIN_PROFILES: &str =
-    "S1002, UIC60 (UIC60 1:40), R-UIC519-A, R-UIC519-B, R-UIC519-H, R-UIC519-I, S-UIC519-A";
+    "S1002, LMA, UIC60 (UIC60 1:40), R-UIC519-A, R-UIC519-B, R-UIC519-H, R-UIC519-I, S-UIC519-A";
 
 /// A loaded profile and, for builtin rails, the inclination already in its points.
 #[derive(Debug, Clone)]
@@ -32,6 +32,7 @@ fn builtin(choice: &str) -> Option<Result<LoadedProfile, String>> {
     let (profile, builtin_inclination) = match choice.to_ascii_uppercase().replace(' ', "").as_str()
     {
         "S1002" => (s1002_wheel(), None),
+        "LMA" => (lma_wheel(), None),
         "UIC60" | "UIC601:40" => (uic60_rail_1in40(), Some(MBENCH_UIC60_PROFILE_INCLINATION)),
         "R-UIC519-A" => (en15302_wheel(En15302Wheel::A), None),
         "R-UIC519-B" => (en15302_wheel(En15302Wheel::B), None),

@@ -4,15 +4,21 @@
 //! * S1002 wheel (UIC 510-2 / EN 13715) and UIC60 (60E1) rail canted 1:40: the Manchester
 //!   contact benchmark profiles `MBench_S1002_v3.prw` / `MBench_UIC60_v3.prr` as shipped with
 //!   the open-source CONTACT program (Apache-2.0, see `resources/profiles/`).
+//! * LMA wheel (TB/T 449), the wheel of the paper's LMA/UIC60 pair: the analytic section table
+//!   `lma_analytic_sections.txt` (arcs and lines, see `resources/profiles/LMA-SOURCE.md`),
+//!   evaluated exactly ([`crate::profile::analytic`]).
 //! * EN 15302 Annex D reference wheels R-UIC519-A/B/H/I and rail S-UIC519-A
 //!   (MIT, see `resources/en15302/`).
 //!
 //! The functions return `Result` so that callers propagate errors instead of unwrapping; the
 //! embedded files are known to parse (checked by the unit tests of this module).
 
-use super::{parse_simpack, parse_yz_table_mm, Profile, ProfileError, ProfileKind};
+use super::{
+    parse_analytic_sections, parse_simpack, parse_yz_table_mm, Profile, ProfileError, ProfileKind,
+};
 
 const S1002_PRW: &str = include_str!("../../resources/profiles/MBench_S1002_v3.prw");
+const LMA_SECTIONS: &str = include_str!("../../resources/profiles/lma_analytic_sections.txt");
 const UIC60_PRR: &str = include_str!("../../resources/profiles/MBench_UIC60_v3.prr");
 const R_UIC519_A: &str = include_str!("../../resources/en15302/RUIC519A.dat");
 const R_UIC519_B: &str = include_str!("../../resources/en15302/RUIC519B.dat");
@@ -36,6 +42,17 @@ fn labelled(mut profile: Profile, label: &str, kind: ProfileKind) -> Profile {
 pub fn s1002_wheel() -> Result<Profile, ProfileError> {
     let profile = parse_simpack(S1002_PRW, "resources/profiles/MBench_S1002_v3.prw")?;
     Ok(labelled(profile, "S1002", ProfileKind::Wheel))
+}
+
+/// The LMA wheel profile (TB/T 449), named `"LMA"`, from its ten analytic sections
+/// (`lma_analytic_sections.txt`): arcs of R 25, 12, 15, 14, 90, 450 mm and lines of 70°, 1:40,
+/// 1:15 and 45°, `y` from -70 mm (flange back) to +65 mm, in the S1002 frame: tape circle at
+/// y = 0, flange at negative `y` (tip at y = -54 mm, 28 mm below the tape circle, `z` upward).
+/// [`Profile::analytic`] gives the sections for exact evaluation.
+pub fn lma_wheel() -> Result<Profile, ProfileError> {
+    let profile =
+        parse_analytic_sections(LMA_SECTIONS, "resources/profiles/lma_analytic_sections.txt")?;
+    Ok(labelled(profile, "LMA", ProfileKind::Wheel))
 }
 
 /// The UIC60 (60E1) rail profile, already canted 1:40 in the file, named `"UIC60 1:40"`.
@@ -133,6 +150,10 @@ mod tests {
         assert_eq!(s1002.name(), "S1002");
         assert_eq!(s1002.kind(), Some(ProfileKind::Wheel));
         assert_eq!(s1002.y().len(), 399);
+        let lma = lma_wheel().unwrap();
+        assert_eq!(lma.name(), "LMA");
+        assert_eq!(lma.kind(), Some(ProfileKind::Wheel));
+        assert_eq!(lma.analytic().unwrap().sections().len(), 10);
         let uic60 = uic60_rail_1in40().unwrap();
         assert_eq!(uic60.kind(), Some(ProfileKind::Rail));
         assert_eq!(uic60.y().len(), 495);
