@@ -528,3 +528,62 @@ fn lma_on_uic60_has_a_finite_positive_symmetric_conicity() {
         }
     }
 }
+
+#[test]
+fn truncated_and_corrupted_tables_never_panic() {
+    // xorshift64*, deterministic.
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        state.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    };
+    let check = |text: &str| {
+        if let Ok(profile) = parse_analytic_sections(text, "x.txt") {
+            assert!(profile.y().windows(2).all(|w| w[1] > w[0]));
+            assert!(profile.z().iter().all(|z| z.is_finite()));
+            let analytic = profile.analytic().unwrap();
+            for &y in profile.y() {
+                assert!(analytic.evaluate(y)[0].is_finite());
+            }
+        }
+    };
+    for cut in (0..LMA_TEXT.len()).step_by(13) {
+        if LMA_TEXT.is_char_boundary(cut) {
+            check(&LMA_TEXT[..cut]);
+        }
+    }
+    let alphabet = b"0123456789.-+e()/,:=> \t\nabcdefghilnoprsuwxyzNIFdS#";
+    for _ in 0..400 {
+        let mut bytes = LMA_TEXT.as_bytes().to_vec();
+        for _ in 0..1 + next() % 4 {
+            let at = (next() % bytes.len() as u64) as usize;
+            bytes[at] = alphabet[(next() % alphabet.len() as u64) as usize];
+        }
+        check(&String::from_utf8_lossy(&bytes));
+    }
+}
+
+#[test]
+fn the_steep_flange_back_is_cut_where_it_reaches_80_degrees() {
+    let wheel = lma();
+    let analytic = sections(&wheel);
+    let limit = 80f64.to_radians().tan();
+    let (low, high) = analytic.range_no_steeper_than(limit).unwrap();
+    // On the R 25 arc of the flange back about Sc = -45 mm: |S − Sc| = R·sin 80°.
+    let expected = -0.045 - 0.025 * 80f64.to_radians().sin();
+    assert!((low - expected).abs() < 1e-9, "{low} vs {expected}");
+    assert!((analytic.evaluate(low)[1].abs() - limit).abs() < 1e-6 * limit);
+    assert_eq!(high, 0.065);
+    // The whole profile when nothing is steeper; the flange apex alone for a tiny slope
+    // (apex at S = -54 mm on the R 12 arc); nothing for a zero slope.
+    assert_eq!(
+        analytic.range_no_steeper_than(f64::INFINITY),
+        Some((-0.070, 0.065))
+    );
+    let (low, high) = analytic.range_no_steeper_than(1e-6).unwrap();
+    assert!((low + 0.054).abs() < 1e-7 && (high + 0.054).abs() < 1e-7);
+    assert!((high - low - 2.0 * 0.012e-6).abs() < 1e-12, "{low} {high}");
+    assert_eq!(analytic.range_no_steeper_than(0.0), None);
+}

@@ -219,9 +219,9 @@ impl AnalyticProfile {
     }
 
     /// The lateral range left when each outer end of the profile steeper than `max_slope`
-    /// (`|dz/dy|`) is cut back to where it is no steeper: on an end arc, to the point where its
-    /// slope equals `max_slope`; a whole end section that is steeper is dropped. `None` when
-    /// no part of the profile is that flat.
+    /// (`|dz/dy|`) is cut back to where it first is no steeper: on an arc, to the point where
+    /// its slope equals `max_slope`; a section that is steeper throughout is dropped. `None`
+    /// when no part of the profile is that flat.
     pub fn range_no_steeper_than(&self, max_slope: f64) -> Option<(f64, f64)> {
         let steep = |section: &Section, y: f64| section.shape.evaluate(y)[1].abs() > max_slope;
         // sin of the angle whose tangent is max_slope: |x| = R·sin on an arc.
@@ -237,7 +237,7 @@ impl AnalyticProfile {
                 centre_y, radius, ..
             } = section.shape
             {
-                if from < centre_y && !steep(section, to) {
+                if from < centre_y && (to >= centre_y || !steep(section, to)) {
                     low = Some((centre_y - radius * sine).clamp(from, to));
                     break;
                 }
@@ -254,7 +254,7 @@ impl AnalyticProfile {
                 centre_y, radius, ..
             } = section.shape
             {
-                if to > centre_y && !steep(section, from) {
+                if to > centre_y && (from <= centre_y || !steep(section, from)) {
                     high = Some((centre_y + radius * sine).clamp(from, to));
                     break;
                 }
