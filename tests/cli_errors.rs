@@ -79,20 +79,21 @@ fn a_missing_or_malformed_case_file_is_named() {
 
 #[test]
 fn a_speed_without_a_limit_cycle_is_said_so_with_the_speeds_that_have_one() {
-    // No-aero on the paper's curve is stable at 300 km/h and hunts from its Hopf speed on.
+    // No-aero on the paper's curve is stable at 150 km/h and hunts from its Hopf speed
+    // (196 km/h with the default pair) on.
     let out = scratch("rest");
     let (ok, stderr) = railhunt(&[
         "spectrum",
         "--case",
         "no-aero",
         "--speed",
-        "300",
+        "150",
         "--out",
         out.to_str().unwrap(),
     ]);
     assert!(!ok, "a spectrum of a motion at rest was written");
     assert!(
-        stderr.contains("no limit cycle at 300 km/h")
+        stderr.contains("no limit cycle at 150 km/h")
             && stderr.contains("the path following finds oscillations at"),
         "{stderr}"
     );

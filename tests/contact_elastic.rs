@@ -59,7 +59,7 @@ fn upright_setup() -> ContactSetup {
         rail_profile_inclination: 0.0,
         wheel_radius_left: 0.46,
         wheel_radius_right: 0.46,
-        ..ContactSetup::default()
+        ..ContactSetup::european()
     }
 }
 
@@ -163,7 +163,7 @@ fn an_isolated_contact_carries_the_load_with_the_hertz_approach() {
 
 #[test]
 fn a_vanishing_load_recovers_the_rigid_contact() {
-    let setup = ContactSetup::default();
+    let setup = ContactSetup::european();
     let rigid_solver = s1002_solver(&rigid(setup));
     let rigid_table = ContactTable::build(&rigid_solver, TableRange::default()).expect("table");
     let near_jump = |y: f64| {
@@ -239,7 +239,7 @@ fn a_vanishing_load_recovers_the_rigid_contact() {
 
 #[test]
 fn the_rolling_radius_slopes_of_the_rigid_limit_agree() {
-    let setup = ContactSetup::default();
+    let setup = ContactSetup::european();
     let rigid_solver = s1002_solver(&rigid(setup));
     let solver = s1002_solver(&with_load(setup, 1.0));
     let h = 20e-6;
@@ -332,7 +332,7 @@ fn assert_continuous(name: &str, solver: &ContactSolver) {
 
 #[test]
 fn the_quasi_elastic_contact_of_s1002_on_uic60_is_continuous() {
-    let solver = s1002_solver(&ContactSetup::default());
+    let solver = s1002_solver(&ContactSetup::european());
     assert_continuous("S1002/UIC60 1:40", &solver);
 }
 
@@ -345,7 +345,7 @@ fn the_quasi_elastic_contact_of_the_en15302_pairs_is_continuous() {
 
 #[test]
 fn the_default_table_is_quasi_elastic_and_keeps_the_rigid_jumps() {
-    let solver = s1002_solver(&ContactSetup::default());
+    let solver = s1002_solver(&ContactSetup::european());
     let table = ContactTable::build(&solver, TableRange::default()).expect("table");
     assert!(matches!(table.model(), ContactModel::QuasiElastic(_)));
     // The rigid jumps of issue 2 are still reported, and they are real jumps of the rigid
@@ -386,7 +386,7 @@ fn the_quasi_elastic_table_interpolates_the_solver_and_is_mirrored() {
     // are integrated from the contact angles (the workless constraint, tested below), so they
     // differ from the solver's equilibrium by the angles' inconsistency: measured 1.1e-5 rad
     // and 14 µm within ±5 mm, 5.4e-4 rad and 0.40 mm at the flange.
-    let solver = s1002_solver(&ContactSetup::default());
+    let solver = s1002_solver(&ContactSetup::european());
     let table = ContactTable::build(&solver, TableRange::default()).expect("table");
     let mut worst = [0.0f64; 6];
     for k in -115..115 {
@@ -443,7 +443,7 @@ fn the_quasi_elastic_constraint_is_workless() {
     // at the contact point (p_y, p_z) from the axle centre is orthogonal to the constrained
     // motion (1, Z′, Φ′):
     // cos δ·Z′ + (p_y cos δ + σ p_z sin δ)·Φ′ = σ sin δ. Checked between the table's nodes.
-    let solver = s1002_solver(&ContactSetup::default());
+    let solver = s1002_solver(&ContactSetup::european());
     let table = ContactTable::build(&solver, TableRange::default()).expect("table");
     let tape_lateral = solver.tape_circle_lateral();
     // Largest residual within ±5 mm (tread) and beyond (flange root and flank).
@@ -490,7 +490,7 @@ fn the_quasi_elastic_constraint_is_workless() {
 #[test]
 fn the_en15302_conicity_stays_rigid_and_the_quasi_elastic_one_is_available() {
     let amplitudes = [1e-3, 3e-3, 5e-3];
-    let setup = ContactSetup::default();
+    let setup = ContactSetup::european();
     let elastic = ContactTable::build(&s1002_solver(&setup), TableRange::default()).expect("qe");
     let rigid_table =
         ContactTable::build(&s1002_solver(&rigid(setup)), TableRange::default()).expect("rigid");
@@ -538,7 +538,7 @@ fn the_reference_load_share_tilts_the_wheelset() {
             left_load_share: share,
             ..QuasiElasticParameters::default()
         }),
-        ..ContactSetup::default()
+        ..ContactSetup::european()
     };
     let sample = s1002_solver(&setup)
         .solve_quasi_elastic(0.0, 0.0)
@@ -558,7 +558,7 @@ fn the_reference_load_share_tilts_the_wheelset() {
 
 #[test]
 fn the_contact_model_is_configured_with_defaults_and_checked() {
-    let setup = ContactSetup::default();
+    let setup = ContactSetup::european();
     let text = toml::to_string(&setup).expect("serialise");
     let back: ContactSetup = toml::from_str(&text).expect("parse");
     assert_eq!(back, setup);
@@ -602,13 +602,13 @@ fn the_contact_model_is_configured_with_defaults_and_checked() {
     ] {
         let setup = ContactSetup {
             contact_model: ContactModel::QuasiElastic(bad),
-            ..ContactSetup::default()
+            ..ContactSetup::european()
         };
         let message = setup.validate().expect_err("invalid").to_string();
         assert!(message.contains("allowed range"), "{message}");
     }
     // A rigid solver has no quasi-elastic solution, and says so.
-    let solver = s1002_solver(&rigid(ContactSetup::default()));
+    let solver = s1002_solver(&rigid(ContactSetup::european()));
     assert!(solver.solve_quasi_elastic(0.0, 0.0).is_err());
     let table = ContactTable::build(&solver, TableRange::default()).expect("rigid table");
     assert!(table.quasi_elastic_samples().is_empty());

@@ -11,11 +11,11 @@ use railhunt::contact::geometry::{ContactSetup, ContactSolver, WheelsetContact};
 use railhunt::contact::table::{ContactTable, Side, TableRange};
 use railhunt::profile::builtin::{s1002_wheel, uic60_rail_1in40};
 
-/// The default setup with the rigid contact model.
+/// The European set-up of S1002 (1360 mm back-to-back) with the rigid contact model.
 fn rigid_setup() -> ContactSetup {
     ContactSetup {
         contact_model: ContactModel::Rigid,
-        ..ContactSetup::default()
+        ..ContactSetup::european()
     }
 }
 
@@ -136,7 +136,7 @@ fn the_rail_inclination_tips_the_head_towards_the_track_centre() {
         "a file that already has the track's inclination is not rotated again"
     );
     let beta = (1.0f64 / 40.0).atan();
-    let expected = (crown - ContactSetup::default().gauge_measuring_depth) * beta.sin();
+    let expected = (crown - ContactSetup::european().gauge_measuring_depth) * beta.sin();
     let shift = inclined - upright;
     assert!(
         (shift - expected).abs() < 0.1e-3,

@@ -971,7 +971,7 @@ fn instantiation_needs_the_right_guid_and_the_resources_with_the_profiles() {
     assert!(component.is_null());
     assert!(recorder.messages.borrow()[0]
         .1
-        .contains("profiles/MBench_S1002_v3.prw"));
+        .contains("profiles/lma_analytic_sections.txt"));
 
     let wrong = "{00000000-0000-8000-8000-000000000000}";
     let (component, recorder) = instantiate(Some(&file_uri(&resources())), wrong);

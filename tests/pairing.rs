@@ -6,7 +6,7 @@ use railhunt::analysis::equilibrium::linear_critical_speed;
 use railhunt::analysis::modes::DominantBody;
 use railhunt::analysis::pairing::{
     analyse_pairs, builtin_pairs, find_pair, pair_conicity, track_stability, PairDefinition,
-    PairFile, PairingSettings, TrackKind, DEFAULT_PAIR,
+    PairFile, PairingSettings, TrackKind, S1002_PAIR,
 };
 use railhunt::analysis::path_following::{follow_path, Transition};
 use railhunt::configuration::Configuration;
@@ -73,13 +73,14 @@ fn widening_the_gauge_or_narrowing_the_flange_back_spacing_alike_gives_the_same_
     // same relative position of wheel and rail, so the same Δr and conicity; a user pair in a
     // pair file reproduces the built-in variant.
     let user = PairFile::parse(
-        "[[pair]]\nname = \"narrow-back\"\n[pair.wheelset_geometry]\nflange_back_spacing = 1.358\n",
+        "[[pair]]\nname = \"narrow-back\"\n[pair.profiles]\nwheel_left = \"S1002\"\n\
+         wheel_right = \"S1002\"\n[pair.wheelset_geometry]\nflange_back_spacing = 1.358\n",
     )
     .expect("pair file");
     let base = current_directory();
     let wide = pair_conicity(&builtin("S1002-UIC60-gauge+2mm"), &base).expect("wide gauge");
     let narrow = pair_conicity(&user[0], &base).expect("narrow flange-back");
-    let default = pair_conicity(&builtin(DEFAULT_PAIR), &base).expect("default");
+    let default = pair_conicity(&builtin(S1002_PAIR), &base).expect("default");
     for (a, b) in wide.curve.iter().zip(&narrow.curve) {
         assert!(
             (a.equivalent_conicity - b.equivalent_conicity).abs() < 2e-3,
@@ -89,18 +90,18 @@ fn widening_the_gauge_or_narrowing_the_flange_back_spacing_alike_gives_the_same_
             b.equivalent_conicity
         );
     }
-    // ... and it is a different geometry from the default pair.
+    // ... and it is a different geometry from S1002 at 1360 mm.
     assert!((wide.at_reference - default.at_reference).abs() > 0.01);
 }
 
 #[test]
 fn the_limit_cycle_near_v_h_is_dominated_by_the_body_of_the_first_unstable_linear_mode() {
-    // The default pair on straight track loses stability in bogie hunting (9 Hz); wheel B on
+    // S1002/UIC60 1:40 on straight track loses stability in bogie hunting (9 Hz); wheel B on
     // S-UIC519-A (tan γe 0.025 at small amplitude) in a car-body mode (1.5 Hz).
     let base = current_directory();
     let settings = PairingSettings::default();
     let mut seen = Vec::new();
-    for name in [DEFAULT_PAIR, "R-UIC519-B-on-S-UIC519-A"] {
+    for name in [S1002_PAIR, "R-UIC519-B-on-S-UIC519-A"] {
         let result = track_stability(&builtin(name), TrackKind::Straight, &settings, &base)
             .expect("analysis");
         let linear = result
@@ -137,7 +138,7 @@ fn the_limit_cycle_near_v_h_is_dominated_by_the_body_of_the_first_unstable_linea
 fn the_results_do_not_depend_on_the_number_of_threads() {
     let pairs: Vec<PairDefinition> = builtin_pairs()
         .into_iter()
-        .filter(|p| p.name == DEFAULT_PAIR || p.name == "S1002-UIC60-1in20")
+        .filter(|p| p.name == S1002_PAIR || p.name == "S1002-UIC60-1in20")
         .collect();
     assert_eq!(pairs.len(), 2);
     let run = |threads: usize| {

@@ -1,6 +1,9 @@
-//! The paper's findings (§4–§5) as far as the model reproduces them with the default
-//! S1002/UIC60 pair; see docs/stability.md for the measured numbers and for the findings that
-//! do not come out and why.
+//! The paper's findings (§4–§5) as far as the model reproduces them, on the S1002/UIC60 1:40
+//! pair at 1360 mm: there the changes that lift and crosswind make to v_h and v_n are tens of
+//! km/h and resolved by a coarse path following. With the default, the paper's LMA pair, they
+//! are 0–5 km/h on the curve; `tests/lma_pair.rs` tests its findings (the wind ordering of the
+//! linear critical speeds, the subcritical bifurcation on straight track). docs/stability.md
+//! has the measured numbers and the findings that do not come out and why.
 //!
 //! To stay fast (coarse settings), each curve case is followed only in a window from 40 km/h
 //! below to 30 km/h above its own linear critical speed (computed here), with the default
@@ -12,6 +15,7 @@ use railhunt::analysis::cases::{
     CURVE_CASES,
 };
 use railhunt::analysis::equilibrium::linear_critical_speed;
+use railhunt::analysis::pairing::{find_pair, S1002_PAIR};
 use railhunt::analysis::path_following::{
     record_history, MotionCriteria, PathFollowingSettings, RunSetup, KMH,
 };
@@ -21,11 +25,16 @@ use railhunt::vehicle::state::index;
 use rayon::prelude::*;
 use std::sync::{Arc, OnceLock};
 
+/// The paper case `name` with the S1002/UIC60 1:40 pair.
 fn case(name: &str) -> StabilityCase {
-    paper_cases()
+    let mut case = paper_cases()
         .into_iter()
         .find(|c| c.name == name)
-        .expect("a paper case")
+        .expect("a paper case");
+    find_pair(S1002_PAIR, &[])
+        .expect("a built-in pair")
+        .apply_to(&mut case);
+    case
 }
 
 /// The whole speed range of the analysis, m/s.

@@ -6,12 +6,13 @@
 //! limit cycle near v_h (simulated); and the conicity limit at which v_n falls to a given speed.
 //!
 //! # Pairs
-//! [`builtin_pairs`]: S1002 on UIC60 at 1:40 (the default) and at 1:20; the EN 15302 Annex D
-//! wheels R-UIC519-A, B, H, I on the rail S-UIC519-A placed as the standard's reference cases
-//! ([`ContactSetup::en15302_reference`]: gauge 1435.16 mm, wheel diameter 920 mm, the rail file
-//! used as drawn); the default pair with the gauge and the flange-back spacing changed by ±2 mm
-//! (a cheap stand-in for wear: both move the flange clearance and the contact points). A user
-//! adds pairs in a TOML file:
+//! [`builtin_pairs`]: the paper's LMA on UIC60 at 1:40 with back-to-back spacing 1353 mm (the
+//! default), with 1360 mm, and with the gauge changed by ±2 mm; S1002 on UIC60 at 1:40 and 1:20
+//! (1360 mm); the EN 15302 Annex D wheels R-UIC519-A, B, H, I on the rail S-UIC519-A placed as
+//! the standard's reference cases ([`ContactSetup::en15302_reference`]: gauge 1435.16 mm, wheel
+//! diameter 920 mm, the rail file used as drawn); S1002/UIC60 with the gauge and the
+//! flange-back spacing changed by ±2 mm (a cheap stand-in for wear: both move the flange
+//! clearance and the contact points). A user adds pairs in a TOML file:
 //!
 //! ```toml
 //! [[pair]]
@@ -52,7 +53,7 @@ use crate::configuration::{Configuration, Disturbance};
 use crate::contact::conicity::{equivalent_conicity, ConicityPoint};
 use crate::contact::elastic::ContactModel;
 use crate::contact::geometry::ContactSetup;
-use crate::contact::pair::ProfilePair;
+use crate::contact::pair::{ProfilePair, DEFAULT_RAIL};
 use crate::contact::table::TableRange;
 use crate::track::Track;
 use crate::vehicle::model::Inputs;
@@ -71,8 +72,13 @@ pub const CONICITY_AMPLITUDES_MM: [f64; 14] = [
 /// acceptance limits of EN 14363 / TSI).
 pub const REFERENCE_AMPLITUDE: f64 = 3e-3;
 
-/// Name of the default pair (S1002 on UIC60 inclined 1:40).
-pub const DEFAULT_PAIR: &str = "S1002-UIC60-1in40";
+/// Name of the default pair: the paper's LMA wheels on UIC60 rails inclined 1:40,
+/// back-to-back spacing 1353 mm.
+pub const DEFAULT_PAIR: &str = "LMA-UIC60-1in40";
+
+/// Name of the European pair: S1002 wheels on UIC60 rails inclined 1:40, back-to-back spacing
+/// 1360 mm (the project's default before the LMA profile was built in).
+pub const S1002_PAIR: &str = "S1002-UIC60-1in40";
 
 /// One wheel–rail pair: the four profiles and how they sit on the track.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -147,74 +153,107 @@ fn pair(
     }
 }
 
+/// Pairs of `profiles` with the gauge of `setup` changed by ±2 mm, named
+/// `{prefix}-gauge±2mm`.
+fn gauge_variants(
+    prefix: &str,
+    what: &str,
+    profiles: &ProfilePair,
+    setup: ContactSetup,
+) -> Vec<PairDefinition> {
+    [("-", -2e-3), ("+", 2e-3)]
+        .map(|(sign, delta)| {
+            pair(
+                &format!("{prefix}-gauge{sign}2mm"),
+                &format!(
+                    "{what}, track gauge {:.0} mm",
+                    (setup.track_gauge + delta) * 1e3
+                ),
+                profiles.clone(),
+                ContactSetup {
+                    track_gauge: setup.track_gauge + delta,
+                    ..setup
+                },
+            )
+        })
+        .into()
+}
+
+/// Pairs of `profiles` with the flange-back spacing of `setup` changed by ±2 mm, named
+/// `{prefix}-flange-back±2mm`.
+fn flange_back_variants(
+    prefix: &str,
+    what: &str,
+    profiles: &ProfilePair,
+    setup: ContactSetup,
+) -> Vec<PairDefinition> {
+    [("-", -2e-3), ("+", 2e-3)]
+        .map(|(sign, delta)| {
+            pair(
+                &format!("{prefix}-flange-back{sign}2mm"),
+                &format!(
+                    "{what}, flange-back spacing {:.0} mm",
+                    (setup.flange_back_spacing + delta) * 1e3
+                ),
+                profiles.clone(),
+                ContactSetup {
+                    flange_back_spacing: setup.flange_back_spacing + delta,
+                    ..setup
+                },
+            )
+        })
+        .into()
+}
+
 /// The built-in pairs (see the module documentation), the default pair first.
 pub fn builtin_pairs() -> Vec<PairDefinition> {
     let default = ContactSetup::default();
-    let s1002 = ProfilePair::default();
-    let mut pairs = vec![
-        pair(
-            DEFAULT_PAIR,
-            "S1002 on UIC60, rail inclination 1:40 (default)",
-            s1002.clone(),
-            default,
-        ),
-        pair(
-            "S1002-UIC60-1in20",
-            "S1002 on UIC60, rail inclination 1:20",
-            s1002.clone(),
-            ContactSetup {
-                rail_inclination: 1.0 / 20.0,
-                ..default
-            },
-        ),
-    ];
+    let lma = ProfilePair::default();
+    let european = ContactSetup::european();
+    let s1002 = ProfilePair::same("S1002", DEFAULT_RAIL);
+    let mut pairs = vec![pair(
+        DEFAULT_PAIR,
+        "LMA on UIC60, rail inclination 1:40, back-to-back 1353 mm (the paper's pair, default)",
+        lma.clone(),
+        default,
+    )];
+    pairs.push(pair(
+        "LMA-UIC60-back-to-back-1360",
+        "LMA on UIC60, rail inclination 1:40, the European back-to-back spacing 1360 mm",
+        lma.clone(),
+        european,
+    ));
+    pairs.extend(gauge_variants("LMA-UIC60", "default pair", &lma, default));
+    pairs.push(pair(
+        S1002_PAIR,
+        "S1002 on UIC60, rail inclination 1:40, back-to-back 1360 mm",
+        s1002.clone(),
+        european,
+    ));
+    pairs.push(pair(
+        "S1002-UIC60-1in20",
+        "S1002 on UIC60, rail inclination 1:20",
+        s1002.clone(),
+        ContactSetup {
+            rail_inclination: 1.0 / 20.0,
+            ..european
+        },
+    ));
     for wheel in ["A", "B", "H", "I"] {
         let name = format!("R-UIC519-{wheel}");
-        let profiles = ProfilePair {
-            wheel_left: name.clone(),
-            wheel_right: name.clone(),
-            rail_left: "S-UIC519-A".into(),
-            rail_right: "S-UIC519-A".into(),
-            rail_file_inclination: 0.0,
-        };
         pairs.push(pair(
             &format!("{name}-on-S-UIC519-A"),
             &format!("EN 15302 Annex D wheel {name} on rail S-UIC519-A, reference placement"),
-            profiles,
+            ProfilePair::same(&name, "S-UIC519-A"),
             ContactSetup {
                 contact_model: ContactModel::default(),
                 ..ContactSetup::en15302_reference()
             },
         ));
     }
-    for (sign, delta) in [("-", -2e-3), ("+", 2e-3)] {
-        pairs.push(pair(
-            &format!("S1002-UIC60-gauge{sign}2mm"),
-            &format!(
-                "default pair, track gauge {:.0} mm",
-                (default.track_gauge + delta) * 1e3
-            ),
-            s1002.clone(),
-            ContactSetup {
-                track_gauge: default.track_gauge + delta,
-                ..default
-            },
-        ));
-    }
-    for (sign, delta) in [("-", -2e-3), ("+", 2e-3)] {
-        pairs.push(pair(
-            &format!("S1002-UIC60-flange-back{sign}2mm"),
-            &format!(
-                "default pair, flange-back spacing {:.0} mm",
-                (default.flange_back_spacing + delta) * 1e3
-            ),
-            s1002.clone(),
-            ContactSetup {
-                flange_back_spacing: default.flange_back_spacing + delta,
-                ..default
-            },
-        ));
-    }
+    let what = "S1002 on UIC60 1:40";
+    pairs.extend(gauge_variants("S1002-UIC60", what, &s1002, european));
+    pairs.extend(flange_back_variants("S1002-UIC60", what, &s1002, european));
     pairs
 }
 
@@ -697,7 +736,7 @@ mod tests {
     #[test]
     fn builtin_pairs_are_valid_and_named_uniquely() {
         let pairs = builtin_pairs();
-        assert_eq!(pairs.len(), 10);
+        assert_eq!(pairs.len(), 14);
         assert_eq!(pairs[0].name, DEFAULT_PAIR);
         assert_eq!(pairs[0].wheelset_geometry, ContactSetup::default());
         for (k, p) in pairs.iter().enumerate() {

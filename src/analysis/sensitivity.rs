@@ -178,6 +178,23 @@ pub fn unknowns() -> Vec<Unknown> {
     ]
 }
 
+/// The unknowns as a Markdown table (path, symbol, chosen value, range, unit, reason), for
+/// `docs/sensitivity.md` (a test keeps the copy there current).
+pub fn unknowns_markdown() -> String {
+    let configuration = Configuration::default();
+    let mut text = String::from(
+        "| parameter | symbol | chosen | low | high | unit | why this range |\n|---|---|---|---|---|---|---|\n",
+    );
+    for u in unknowns() {
+        let chosen = field_value(&configuration, u.path).map_or_else(|e| e, |v| format!("{v}"));
+        text.push_str(&format!(
+            "| `{}` | {} | {chosen} | {} | {} | {} | {} |\n",
+            u.path, u.symbol, u.low, u.high, u.unit, u.reason
+        ));
+    }
+    text
+}
+
 /// The field at `path` (dot-separated names) of a configuration, as a number.
 pub fn field_value(configuration: &Configuration, path: &str) -> Result<f64, String> {
     let tree = serde_json::to_value(configuration).map_err(|e| e.to_string())?;

@@ -10,10 +10,9 @@ use crate::contact::creep::{ContactMaterial, CreepShape, Creepages};
 use crate::contact::geometry::{ContactSetup, ContactSolver};
 use crate::contact::hertz::RelativeCurvatures;
 use crate::contact::kalker::KalkerTable;
-use crate::contact::pair::current_directory;
+use crate::contact::pair::{current_directory, ProfilePair};
 use crate::contact::table::{ContactTable, TableRange};
 use crate::fmu::bench::{measure_step_overhead, OverheadSettings};
-use crate::profile::builtin::{s1002_wheel, uic60_rail_1in40};
 use crate::simulation::{Integrator, Simulation};
 use crate::solve::dopri::Tolerances;
 use crate::vehicle::model::{Inputs, VehicleModel};
@@ -52,11 +51,11 @@ fn time_per_call(budget: Duration, mut work: impl FnMut(u64)) -> f64 {
     start.elapsed().as_nanos() as f64 / calls as f64
 }
 
-/// The default S1002/UIC60 1:40 pair with the paper's wheel radius.
+/// The default pair (the paper's LMA on UIC60 1:40) with the paper's wheel radius.
 fn default_solver() -> Result<ContactSolver, String> {
-    let wheel = s1002_wheel().map_err(|e| e.to_string())?;
-    let rail = uic60_rail_1in40().map_err(|e| e.to_string())?;
-    ContactSolver::new(&ContactSetup::default(), &wheel, &wheel, &rail, &rail)
+    ProfilePair::default()
+        .load(&current_directory())?
+        .solver(&ContactSetup::default())
         .map_err(|e| e.to_string())
 }
 
@@ -127,7 +126,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     } else {
         println!("contact look-up (all quantities of a wheelset): {lookup_ns:8.1} ns");
         println!("creep-force evaluation (Kalker + Shen–Hedrick–Elkins): {creep_ns:8.1} ns");
-        println!("contact table S1002/UIC60 1:40, ±12 mm at 0.1 mm: {table_ms:8.2} ms");
+        println!("contact table LMA/UIC60 1:40, ±12 mm at 0.1 mm: {table_ms:8.2} ms");
         print_dynamics(&dynamics);
         println!(
             "FMI layer per doStep at h = 1 ms: {:.2} % (batches {:.2} to {:.2} %) of the model's own {:.0} ns",

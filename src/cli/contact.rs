@@ -4,8 +4,8 @@
 use super::csv::NumericTable;
 use super::{Format, OutputArgs};
 use crate::contact::conicity::equivalent_conicity;
-use crate::contact::geometry::ContactSetup;
-use crate::contact::pair::{current_directory, ProfilePair};
+use crate::contact::geometry::{ContactSetup, LMA_FLANGE_BACK_SPACING};
+use crate::contact::pair::{current_directory, ProfilePair, DEFAULT_RAIL, DEFAULT_WHEEL};
 use crate::contact::table::{ContactTable, TableRange};
 use crate::plot::{Figure, MarkerLine, Panel, Series, SeriesStyle};
 
@@ -13,22 +13,22 @@ use crate::plot::{Figure, MarkerLine, Panel, Series, SeriesStyle};
 /// paper's vehicle on standard-gauge track).
 #[derive(Debug, Clone, clap::Args)]
 pub struct PairArgs {
-    /// Right wheel profile: a SIMPACK .prw file, a `y z` table in mm, or a builtin name
-    /// (S1002, R-UIC519-A/B/H/I).
-    #[arg(long, default_value = "S1002")]
+    /// Right wheel profile: a SIMPACK .prw file, a `y z` table in mm, an analytic section
+    /// file, or a builtin name (LMA, S1002, R-UIC519-A/B/H/I).
+    #[arg(long, default_value = DEFAULT_WHEEL)]
     pub wheel_right: String,
     /// Left wheel profile (as --wheel-right).
-    #[arg(long, default_value = "S1002")]
+    #[arg(long, default_value = DEFAULT_WHEEL)]
     pub wheel_left: String,
     /// Both rails (overrides --rail-right and --rail-left): a SIMPACK .prr file, a `y z` table
     /// in mm, or a builtin name (UIC60, S-UIC519-A).
     #[arg(long)]
     pub rail: Option<String>,
     /// Right rail profile.
-    #[arg(long, default_value = "UIC60")]
+    #[arg(long, default_value = DEFAULT_RAIL)]
     pub rail_right: String,
     /// Left rail profile.
-    #[arg(long, default_value = "UIC60")]
+    #[arg(long, default_value = DEFAULT_RAIL)]
     pub rail_left: String,
     /// Track gauge in mm, measured 14 mm below the rail top.
     #[arg(long, default_value_t = 1435.0)]
@@ -39,8 +39,9 @@ pub struct PairArgs {
     /// Left wheel diameter at the tape circle, mm.
     #[arg(long, default_value_t = 860.0)]
     pub diameter_left: f64,
-    /// Distance between the flange backs, mm.
-    #[arg(long, default_value_t = 1360.0)]
+    /// Distance between the flange backs, mm (1353 for the LMA wheelsets of the paper's
+    /// vehicle, 1360 for European wheelsets with S1002).
+    #[arg(long, default_value_t = LMA_FLANGE_BACK_SPACING * 1e3)]
     pub flange_back: f64,
     /// Rail inclination 1:N of the track (N, e.g. 40 for 1:40; 0 for upright rails).
     #[arg(long, default_value_t = 40.0)]

@@ -5,8 +5,8 @@
 use crate::analysis::cases::{select_cases, CaseFile, StabilityCase};
 use crate::analysis::path_following::{Transition, KMH};
 use crate::analysis::sensitivity::{
-    analyse_sensitivity, field_value, unknowns, SensitivitySettings, Unknown, Variant,
-    VariantResult,
+    analyse_sensitivity, field_value, unknowns, unknowns_markdown, SensitivitySettings, Unknown,
+    Variant, VariantResult,
 };
 use crate::contact::pair::current_directory;
 use crate::plot::{Figure, Panel, PointText, Series, SeriesStyle};
@@ -39,6 +39,10 @@ pub struct SensitivityArgs {
     /// Only the linear critical speeds (no path following for v_h and v_n).
     #[arg(long)]
     pub linear_only: bool,
+    /// Print the varied parameters, their chosen values and ranges as a Markdown table, and
+    /// run nothing.
+    #[arg(long)]
+    pub list: bool,
     /// Directory for the CSV and PNG files (created if missing).
     #[arg(long, default_value = "out")]
     pub out: PathBuf,
@@ -323,6 +327,10 @@ fn tornado_figure(
 
 /// `railhunt sensitivity`.
 pub fn run(args: &SensitivityArgs) -> Result<(), String> {
+    if args.list {
+        print!("{}", unknowns_markdown());
+        return Ok(());
+    }
     let user = match &args.cases {
         Some(path) => CaseFile::load(path)?,
         None => Vec::new(),

@@ -82,8 +82,10 @@ pub struct ContactSetup {
     pub track_gauge: f64,
     /// Depth below the rail top at which the gauge is measured, m. Default 0.014 m (EN 13848-1).
     pub gauge_measuring_depth: f64,
-    /// Distance between the inner faces (flange backs) of the two wheels, m. Default 1.360 m
-    /// (EN 13715 / UIC 510-2 nominal back-to-back distance).
+    /// Distance between the inner faces (flange backs) of the two wheels, m. Default
+    /// [`LMA_FLANGE_BACK_SPACING`], 1.353 m, the back-to-back spacing of the Chinese
+    /// high-speed wheelsets that carry the paper's LMA wheels ([`EUROPEAN_FLANGE_BACK_SPACING`],
+    /// 1.360 m, for S1002 and the EN 15302 reference cases).
     pub flange_back_spacing: f64,
     /// Lateral distance from a wheel's flange back to its tape circle (local profile origin), m.
     /// Default 0.070 m, the S1002 and EN 15302 reference-profile convention (UIC 510-2).
@@ -106,6 +108,15 @@ pub struct ContactSetup {
     /// EN 15302 conicity.
     pub contact_model: ContactModel,
 }
+
+/// Back-to-back spacing of Chinese high-speed wheelsets with LMA wheels, m: 1353 mm. The
+/// paper does not give it; it is the spacing of the usual set-up of the LMA/UIC60 pair in
+/// China (see `docs/parameters.md`, "Values the paper does not give").
+pub const LMA_FLANGE_BACK_SPACING: f64 = 1.353;
+
+/// Nominal back-to-back spacing of European wheelsets (EN 13715 / UIC 510-2; the EN 15302
+/// reference cases), m: 1360 mm.
+pub const EUROPEAN_FLANGE_BACK_SPACING: f64 = 1.360;
 
 /// The inclination already present in the shipped Manchester-benchmark UIC60 rail file
 /// (`MBench_UIC60_v3.prr`, "UIC60 rail, canted 1:40"), as a slope.
@@ -130,7 +141,7 @@ impl Default for ContactSetup {
         ContactSetup {
             track_gauge: 1.435,
             gauge_measuring_depth: 0.014,
-            flange_back_spacing: 1.360,
+            flange_back_spacing: LMA_FLANGE_BACK_SPACING,
             tape_circle_offset: 0.070,
             wheel_radius_left: 0.43,
             wheel_radius_right: 0.43,
@@ -155,6 +166,16 @@ impl ContactSetup {
             rail_inclination: S_UIC519_A_PROFILE_INCLINATION,
             rail_profile_inclination: S_UIC519_A_PROFILE_INCLINATION,
             contact_model: ContactModel::Rigid,
+            flange_back_spacing: EUROPEAN_FLANGE_BACK_SPACING,
+            ..ContactSetup::default()
+        }
+    }
+
+    /// The default set-up with the European back-to-back spacing of 1360 mm, the set-up of
+    /// S1002 wheels on UIC60 rails.
+    pub fn european() -> ContactSetup {
+        ContactSetup {
+            flange_back_spacing: EUROPEAN_FLANGE_BACK_SPACING,
             ..ContactSetup::default()
         }
     }

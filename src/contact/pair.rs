@@ -89,17 +89,17 @@ pub struct ProfilePair {
     pub rail_file_inclination: f64,
 }
 
+/// The default wheel profile: the paper's LMA wheel (§2.2.1), built in.
+pub const DEFAULT_WHEEL: &str = "LMA";
+
+/// The default rail profile: UIC60 inclined 1:40, built in.
+pub const DEFAULT_RAIL: &str = "UIC60";
+
 impl Default for ProfilePair {
-    /// The default pair: S1002 wheels on UIC60 rails inclined 1:40 (the paper's LMA/CN60 pair
-    /// has no public point table).
+    /// The paper's pair: LMA wheels on UIC60 rails inclined 1:40 ([`DEFAULT_WHEEL`],
+    /// [`DEFAULT_RAIL`]).
     fn default() -> Self {
-        ProfilePair {
-            wheel_left: "S1002".into(),
-            wheel_right: "S1002".into(),
-            rail_left: "UIC60".into(),
-            rail_right: "UIC60".into(),
-            rail_file_inclination: 0.0,
-        }
+        ProfilePair::same(DEFAULT_WHEEL, DEFAULT_RAIL)
     }
 }
 
@@ -119,6 +119,18 @@ pub struct LoadedPair {
 }
 
 impl ProfilePair {
+    /// The same `wheel` on both sides and the same `rail` on both sides (builtin names or
+    /// files), rail files drawn upright.
+    pub fn same(wheel: &str, rail: &str) -> ProfilePair {
+        ProfilePair {
+            wheel_left: wheel.into(),
+            wheel_right: wheel.into(),
+            rail_left: rail.into(),
+            rail_right: rail.into(),
+            rail_file_inclination: 0.0,
+        }
+    }
+
     /// Loads the four profiles; relative file paths are taken against `base`.
     pub fn load(&self, base: &Path) -> Result<LoadedPair, String> {
         let rail_left = load_profile(&self.rail_left, base)?;

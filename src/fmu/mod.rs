@@ -71,10 +71,19 @@ use parameters::{
 use variables::{AeroQuantity, Slot, WheelQuantity, DEFAULT_SPEED};
 
 /// The files of the FMU's `resources/` directory (path inside it, contents): the default wheel
-/// and rail profiles with their licence and description, embedded from `resources/profiles/`.
+/// (LMA) and rail profiles, the S1002 wheel, their licence, provenance and description,
+/// embedded from `resources/profiles/`.
 pub const RESOURCE_FILES: &[(&str, &[u8])] = &[
     (
         DEFAULT_WHEEL_PROFILE,
+        include_bytes!("../../resources/profiles/lma_analytic_sections.txt"),
+    ),
+    (
+        "profiles/LMA-SOURCE.md",
+        include_bytes!("../../resources/profiles/LMA-SOURCE.md"),
+    ),
+    (
+        "profiles/MBench_S1002_v3.prw",
         include_bytes!("../../resources/profiles/MBench_S1002_v3.prw"),
     ),
     (

@@ -43,8 +43,9 @@ pub fn is_tunable(name: &str) -> bool {
     name.starts_with(TUNABLE_PREFIX)
 }
 
-/// The default left and right wheel profile: the S1002 file shipped in the FMU's resources.
-pub const DEFAULT_WHEEL_PROFILE: &str = "profiles/MBench_S1002_v3.prw";
+/// The default left and right wheel profile: the paper's LMA wheel, as the analytic section
+/// table shipped in the FMU's resources.
+pub const DEFAULT_WHEEL_PROFILE: &str = "profiles/lma_analytic_sections.txt";
 /// The default left and right rail profile: the UIC60 file (canted 1:40 in the file) shipped in
 /// the FMU's resources.
 pub const DEFAULT_RAIL_PROFILE: &str = "profiles/MBench_UIC60_v3.prr";
@@ -1450,7 +1451,7 @@ pub const BOOLEAN_PARAMETERS: [BooleanParameter; 2] = [
 pub const STRING_PARAMETERS: [StringParameter; 4] = [
     StringParameter {
         name: "profiles.wheel_left",
-        description: "left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (S1002, R-UIC519-A/B/H/I)",
+        description: "left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (LMA, S1002, R-UIC519-A/B/H/I)",
         get: |parameters| &parameters.profiles.wheel_left,
         set: |parameters, value| parameters.profiles.wheel_left = value.to_string(),
     },

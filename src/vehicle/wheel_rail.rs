@@ -386,12 +386,13 @@ impl WheelRailContact {
         })
     }
 
-    /// The builtin S1002 wheel on UIC60 rail (both sides) with the default
-    /// [`ContactSetup`] and [`TableRange`], and the material and friction of `contact`.
+    /// The builtin S1002 wheel on UIC60 rail (both sides) with the European set-up
+    /// ([`ContactSetup::european`]) and the default [`TableRange`], and the material and
+    /// friction of `contact`.
     pub fn s1002_uic60(contact: &ContactParameters) -> Result<Self, ContactModelError> {
         let wheel = s1002_wheel().map_err(ContactModelError::Profile)?;
         let rail = uic60_rail_1in40().map_err(ContactModelError::Profile)?;
-        let setup = ContactSetup::default();
+        let setup = ContactSetup::european();
         let solver = ContactSolver::new(&setup, &wheel, &wheel, &rail, &rail)
             .map_err(ContactModelError::Geometry)?;
         let table = ContactTable::build(&solver, TableRange::default())
