@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{cf38c7b0-5cdd-856d-8e7d-19a6f4c47b1d}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{46a58e2d-ee32-841c-8fb4-643df4411fda}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -594,10 +594,10 @@
       <Real unit="1" min="0.0" max="0.5" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="contact_table.half_width" valueReference="160" description="largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.012"/>
+      <Real unit="m" min="9.999999999999999e-6" max="0.05" start="0.012"/>
     </ScalarVariable>
     <ScalarVariable name="contact_table.step" valueReference="161" description="grid step of the contact table" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.0001"/>
+      <Real unit="m" min="1e-6" max="0.001" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="track.radius" valueReference="162" description="R: signed curve radius, + = curve to the right, |R| &gt;= 100 m (kinds circular, transition)" causality="parameter" variability="fixed">
       <Real unit="m" start="6000.0"/>
@@ -645,19 +645,19 @@
       <Real unit="m" min="0.0" max="100.0" start="3.0"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.step" valueReference="177" description="step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step" causality="parameter" variability="tunable">
-      <Real unit="s" min="0.0" max="0.1" start="0.001"/>
+      <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.relative_tolerance" valueReference="178" description="relative tolerance per state of the adaptive method" causality="parameter" variability="tunable">
-      <Real unit="1" min="0.0" start="1e-6"/>
+      <Real unit="1" min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.absolute_tolerance" valueReference="179" description="absolute tolerance per state of the adaptive method, in the state's SI unit" causality="parameter" variability="tunable">
-      <Real min="0.0" start="1e-9"/>
+      <Real min="1e-15" max="0.1" start="1e-9"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.max_step" valueReference="180" description="largest step of the adaptive method" causality="parameter" variability="tunable">
-      <Real unit="s" min="0.0" start="0.01"/>
+      <Real unit="s" min="1e-12" max="1.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.min_step" valueReference="181" description="smallest step of the adaptive method before a step is discarded" causality="parameter" variability="tunable">
-      <Real unit="s" min="0.0" start="1e-9"/>
+      <Real unit="s" min="1e-12" max="1.0" start="1e-9"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance.wheelset_lateral_displacement" valueReference="182" description="lateral displacement added to every wheelset at the start" causality="parameter" variability="fixed">
       <Real unit="m" min="-0.01" max="0.01" start="0.001"/>

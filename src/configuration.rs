@@ -9,6 +9,7 @@ use crate::contact::geometry::ContactSetup;
 use crate::contact::pair::ProfilePair;
 use crate::contact::table::TableRange;
 use crate::simulation::Integrator;
+use crate::text_file::read_text_file;
 use crate::track::{CurveGeometry, Track, DEFAULT_RAIL_CENTRE_DISTANCE};
 use crate::vehicle::model::VehicleModel;
 use crate::vehicle::parameters::VehicleParameters;
@@ -124,8 +125,7 @@ impl Default for Configuration {
 impl Configuration {
     /// Reads a configuration from a `.toml` or `.json` file.
     pub fn load(path: &Path) -> Result<Configuration, String> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let text = read_text_file(path, "configuration")?;
         let parsed: Result<Configuration, String> = match path.extension().and_then(|e| e.to_str())
         {
             Some("json") => serde_json::from_str(&text).map_err(|e| e.to_string()),
@@ -151,6 +151,7 @@ impl Configuration {
         self.wheelset_geometry
             .validate()
             .map_err(|e| e.to_string())?;
+        self.contact_table.validate()?;
         self.track.validate().map_err(|e| e.to_string())?;
         self.aero.model.validate().map_err(|e| e.to_string())?;
         self.aero.parameters.validate().map_err(|e| e.to_string())?;

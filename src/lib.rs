@@ -15,5 +15,6 @@ pub mod plot;
 pub mod profile;
 pub mod simulation;
 pub mod solve;
+pub mod text_file;
 pub mod track;
 pub mod vehicle;

@@ -33,16 +33,28 @@ impl Default for Integrator {
     }
 }
 
+/// Smallest RK4 step, s: 1 µs is a thousand times below the paper's 1 ms and far below the
+/// stability limit of the model's fastest mode; smaller steps only add rounding error and
+/// time (a second of motion would take a million steps).
+pub const MIN_RK4_STEP: f64 = 1e-6;
+/// Largest RK4 step, s: beyond 0.1 s the step skips the hunting period itself (~0.1–0.5 s).
+pub const MAX_RK4_STEP: f64 = 0.1;
+/// Most integrator steps one advance (one communication step, one output interval) may take.
+/// One RK4 step of the vehicle costs about 5 µs (four right-hand sides of 1.3 µs, `railhunt
+/// bench`), a Dormand–Prince step about 9 µs: a million steps return within seconds, so a call
+/// always returns; the paper's 1 ms step reaches the limit only for advances of 1000 s.
+pub const MAX_STEPS_PER_ADVANCE: u64 = 1_000_000;
+
 impl Integrator {
     /// Checks the step or the tolerances.
     pub fn validate(&self) -> Result<(), String> {
         match self {
             Integrator::Rk4 { step } => {
-                if step.is_finite() && *step > 0.0 && *step <= 0.1 {
+                if step.is_finite() && (MIN_RK4_STEP..=MAX_RK4_STEP).contains(step) {
                     Ok(())
                 } else {
                     Err(format!(
-                        "the RK4 step {step} s must be positive and at most 0.1 s (the paper uses 0.001 s)"
+                        "the RK4 step {step} s must lie in [{MIN_RK4_STEP:e}, {MAX_RK4_STEP}] s (the paper uses 0.001 s)"
                     ))
                 }
             }
@@ -68,6 +80,23 @@ pub enum SimulationFailure {
         /// The step, s.
         step: f64,
     },
+    /// The fixed-step RK4 integration went numerically unstable: at the step used, a mode of
+    /// the linearised model that decays physically is amplified by the method.
+    NumericallyUnstable {
+        /// Time at which the state left the range of the model, s.
+        time: f64,
+        /// The step used, s.
+        step: f64,
+        /// The eigenvalue (1/s) the step amplifies most.
+        eigenvalue: (f64, f64),
+        /// A step at which every decaying mode stays stable, s.
+        stable_step: f64,
+    },
+    /// The adaptive integrator used [`MAX_STEPS_PER_ADVANCE`] steps within one advance.
+    TooManySteps {
+        /// Time reached, s.
+        time: f64,
+    },
     /// A setting is invalid (step, tolerance, end time).
     Setting(String),
 }
@@ -82,6 +111,23 @@ impl fmt::Display for SimulationFailure {
             SimulationFailure::StepSizeUnderflow { time, step } => write!(
                 f,
                 "at t = {time:.6} s the adaptive step fell to {step:.3e} s"
+            ),
+            SimulationFailure::NumericallyUnstable {
+                time,
+                step,
+                eigenvalue,
+                stable_step,
+            } => write!(
+                f,
+                "at t = {time:.6} s the RK4 integration went numerically unstable: the step \
+                 {step} s amplifies the decaying mode λ = {:.4} {:+.4}i 1/s of the linearised \
+                 vehicle (|R(hλ)| > 1); a step of at most {stable_step:.3e} s would be stable",
+                eigenvalue.0, eigenvalue.1
+            ),
+            SimulationFailure::TooManySteps { time } => write!(
+                f,
+                "at t = {time:.6} s the adaptive integrator had used its {MAX_STEPS_PER_ADVANCE} \
+                 steps for one advance (tolerances too tight or min_step too small for the motion)"
             ),
             SimulationFailure::Setting(message) => f.write_str(message),
         }
@@ -98,6 +144,7 @@ impl From<IntegrationError<ModelFailure>> for SimulationFailure {
             IntegrationError::StepSizeUnderflow { time, step } => {
                 SimulationFailure::StepSizeUnderflow { time, step }
             }
+            IntegrationError::TooManySteps { time, .. } => SimulationFailure::TooManySteps { time },
             IntegrationError::InvalidSetting(message) => SimulationFailure::Setting(message),
         }
     }
@@ -129,6 +176,9 @@ pub struct Simulation {
     time: f64,
     controller: Controller,
     inputs: Inputs,
+    /// The state the simulation was created with: the linearisation point of the stability
+    /// check after a failed RK4 advance.
+    reference: State,
 }
 
 impl Simulation {
@@ -148,6 +198,7 @@ impl Simulation {
             time,
             controller: Controller::default(),
             inputs,
+            reference: state,
         })
     }
 
@@ -199,6 +250,7 @@ impl Simulation {
             model: &self.model,
             inputs: self.inputs,
         };
+        self.check_step_count(end)?;
         let mut state = self.state;
         let mut last_time = self.time;
         let mut observe = observe;
@@ -214,15 +266,69 @@ impl Simulation {
                 &system,
                 &tolerances,
                 &mut self.controller,
-                self.time,
                 &mut state,
-                end,
+                self.time..end,
+                MAX_STEPS_PER_ADVANCE,
                 &mut track,
             )
             .map(|_| ()),
         };
         self.state = state;
         self.time = last_time;
-        result.map_err(SimulationFailure::from)
+        result.map_err(|error| self.diagnose(SimulationFailure::from(error)))
+    }
+
+    /// Refuses an advance to `end` that needs more than [`MAX_STEPS_PER_ADVANCE`] steps (RK4:
+    /// span / step; Dormand–Prince at least span / max_step), or whose count is not a number.
+    fn check_step_count(&self, end: f64) -> Result<(), SimulationFailure> {
+        let span = end - self.time;
+        let (steps, parameter, step) = match self.integrator {
+            Integrator::Rk4 { step } => ((span / step - 1e-9).ceil(), "RK4 step", step),
+            Integrator::DormandPrince { tolerances } => (
+                (span / tolerances.max_step - 1e-9).ceil(),
+                "adaptive max_step",
+                tolerances.max_step,
+            ),
+        };
+        if steps.is_nan() || steps > MAX_STEPS_PER_ADVANCE as f64 {
+            return Err(SimulationFailure::Setting(format!(
+                "the advance from t = {} s to {end} s with the {parameter} {step} s needs {steps:e} \
+                 integrator steps; the limit per advance (communication step) is \
+                 {MAX_STEPS_PER_ADVANCE}: use shorter advances or a larger step",
+                self.time
+            )));
+        }
+        Ok(())
+    }
+
+    /// A failure of an RK4 advance (the state left the contact table, the normal forces or the
+    /// state stopped being finite) is numerical instability, not physics, when the step lies
+    /// outside the RK4 stability region for a decaying mode of the model linearised at the
+    /// reference state: then it is reported as such, with a step that would be stable.
+    fn diagnose(&self, failure: SimulationFailure) -> SimulationFailure {
+        let Integrator::Rk4 { step } = self.integrator else {
+            return failure;
+        };
+        let time = match &failure {
+            SimulationFailure::Model(_) | SimulationFailure::NotFinite { .. } => self.time,
+            _ => return failure,
+        };
+        match crate::solve::rk4::instability(&self.linearised_eigenvalues(), step) {
+            Some(instability) => SimulationFailure::NumericallyUnstable {
+                time,
+                step,
+                eigenvalue: (instability.eigenvalue.re, instability.eigenvalue.im),
+                stable_step: instability.stable_step,
+            },
+            None => failure,
+        }
+    }
+
+    /// The eigenvalues of the model linearised at the reference state with the current inputs
+    /// (none if the linearisation fails).
+    fn linearised_eigenvalues(&self) -> Vec<nalgebra::Complex<f64>> {
+        crate::analysis::equilibrium::linearised_matrix(&self.model, &self.inputs, &self.reference)
+            .map(|matrix| crate::solve::linear::eigenvalues(&matrix))
+            .unwrap_or_default()
     }
 }

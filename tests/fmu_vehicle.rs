@@ -750,12 +750,10 @@ fn the_integrator_is_tunable_between_steps_and_every_other_parameter_is_fixed() 
     assert_eq!(
         instance.set_reals(&["integrator.step"], &[0.0]),
         Fmi2Status::Error,
-        "a zero RK4 step is refused by the integrator's validation"
+        "a zero RK4 step is refused by the declared range of integrator.step"
     );
     assert!(
-        instance
-            .last_message()
-            .contains("previous settings are kept"),
+        instance.last_message().contains("outside the range"),
         "{}",
         instance.last_message()
     );

@@ -167,3 +167,43 @@ fn invalid_speed_is_refused_before_anything_runs() {
     )
     .is_err());
 }
+
+#[test]
+fn an_rk4_step_outside_the_stability_region_is_diagnosed_as_numerical_instability() {
+    let configuration = Configuration::default();
+    let model = Arc::new(
+        configuration
+            .build_model(&current_directory())
+            .expect("the default vehicle builds"),
+    );
+    let mut start = [0.0; STATE_COUNT];
+    configuration.disturbance.apply(&mut start);
+    let step = 0.05;
+    let mut simulation = Simulation::new(
+        Arc::clone(&model),
+        Integrator::Rk4 { step },
+        start,
+        0.0,
+        inputs(300.0, 0.0),
+    )
+    .unwrap();
+    let failure = simulation.advance_to(5.0, |_, _| {}).unwrap_err();
+    let SimulationFailure::NumericallyUnstable { stable_step, .. } = failure else {
+        panic!("diagnosed as {failure}");
+    };
+    assert!(stable_step < step, "{failure}");
+    assert!(!failure.to_string().contains("contact table"), "{failure}");
+    // The step it names is stable: the same run with it reaches the end.
+    let mut stable = Simulation::new(
+        model,
+        Integrator::Rk4 { step: stable_step },
+        start,
+        0.0,
+        inputs(300.0, 0.0),
+    )
+    .unwrap();
+    stable
+        .advance_to(5.0, |_, _| {})
+        .expect("stable at the named step");
+    assert!(stable.state().iter().all(|v| v.is_finite()));
+}

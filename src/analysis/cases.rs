@@ -260,8 +260,7 @@ pub(crate) fn read_user_file<T>(
     path: &Path,
     parse: impl FnOnce(&str) -> Result<T, String>,
 ) -> Result<T, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+    let text = crate::text_file::read_text_file(path, "case or pair file")?;
     parse(&text).map_err(|e| format!("{}: {e}", path.display()))
 }
 

@@ -144,6 +144,27 @@ impl ProfilePair {
     }
 }
 
+impl ProfilePair {
+    /// Reads every profile file of the pair (builtin names are skipped) and reports the first
+    /// that is not a valid profile by its file, line and fault, quoting nothing of its content
+    /// ([`ProfileError::without_content`](crate::profile::ProfileError::without_content)): for
+    /// the FMU, whose log goes to a master that named the file.
+    pub fn check_files_without_content(&self, base: &Path) -> Result<(), String> {
+        for choice in [
+            &self.wheel_left,
+            &self.wheel_right,
+            &self.rail_left,
+            &self.rail_right,
+        ] {
+            let path = base.join(choice);
+            if builtin(choice).is_none() && path.exists() {
+                read_profile(&path).map_err(|error| error.without_content())?;
+            }
+        }
+        Ok(())
+    }
+}
+
 impl LoadedPair {
     /// The contact solver for `setup` (whose `rail_profile_inclination` is replaced by the
     /// loaded rails' own).

@@ -73,6 +73,52 @@ pub struct TableRange {
     pub step: f64,
 }
 
+/// Smallest table step, m: 1 µm is below the accuracy of measured profiles (points given to
+/// about 1 µm) and below [`LENGTH_TOLERANCE`]'s scale, so a finer grid tabulates only noise.
+pub const MIN_TABLE_STEP: f64 = 1e-6;
+/// Largest table step, m: the contact jumps of a worn pair lie a few tenths of a millimetre
+/// apart; a coarser grid would have to be refined everywhere.
+pub const MAX_TABLE_STEP: f64 = 1e-3;
+/// Largest half width, m: beyond 50 mm of lateral displacement the wheel has left the head of
+/// any standard rail (head widths up to 75 mm), so no table needs to go further.
+pub const MAX_TABLE_HALF_WIDTH: f64 = 0.05;
+/// Largest number of grid samples on one side of the centre (half width / step). Each sample is
+/// a contact solution (tens of microseconds, a few hundred bytes); 20 000 keeps a table build
+/// within seconds and a few tens of MB, and allows 20 mm at 1 µm or the full 50 mm at 2.5 µm.
+pub const MAX_TABLE_SAMPLES_PER_SIDE: f64 = 20_000.0;
+
+impl TableRange {
+    /// Checks the step, the half width and the number of samples they need, before anything is
+    /// allocated; the message names the parameter, the size it would need and the limit.
+    pub fn validate(&self) -> Result<(), String> {
+        if !(self.step.is_finite() && (MIN_TABLE_STEP..=MAX_TABLE_STEP).contains(&self.step)) {
+            return Err(format!(
+                "contact table step {} m must lie in [{MIN_TABLE_STEP}, {MAX_TABLE_STEP}] m",
+                self.step
+            ));
+        }
+        if !(self.half_width.is_finite()
+            && self.half_width >= 10.0 * self.step
+            && self.half_width <= MAX_TABLE_HALF_WIDTH)
+        {
+            return Err(format!(
+                "contact table half width {} m must be at least ten steps ({} m) and at most {MAX_TABLE_HALF_WIDTH} m",
+                self.half_width,
+                10.0 * self.step
+            ));
+        }
+        let samples = (self.half_width / self.step).round();
+        if samples > MAX_TABLE_SAMPLES_PER_SIDE {
+            return Err(format!(
+                "contact table half width {} m with step {} m needs {samples} samples per side; \
+                 the limit is {MAX_TABLE_SAMPLES_PER_SIDE} (choose a larger step or a smaller half width)",
+                self.half_width, self.step
+            ));
+        }
+        Ok(())
+    }
+}
+
 impl Default for TableRange {
     fn default() -> Self {
         TableRange {
@@ -196,12 +242,7 @@ impl ContactTable {
     /// solver with the quasi-elastic [`ContactModel`] (the default) the quasi-elastic functions
     /// are tabulated as well and become those of [`ContactTable::lookup`].
     pub fn build(solver: &ContactSolver, range: TableRange) -> Result<ContactTable, GeometryError> {
-        if !(range.step > 0.0 && range.step <= 1e-3 && range.half_width >= 10.0 * range.step) {
-            return Err(GeometryError::Setup(format!(
-                "table step {} m must lie in (0, 1 mm] and the half width {} m must be at least ten steps",
-                range.step, range.half_width
-            )));
-        }
+        range.validate().map_err(GeometryError::Setup)?;
         let model = solver.model();
         match model {
             ContactModel::Rigid => {

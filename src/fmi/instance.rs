@@ -955,9 +955,31 @@ impl<M: CoSimModel> Instance<M> {
         let last_successful_time = reader.get_f64()?;
         let terminate_requested = reader.get_bool()?;
         let needs_initialize = reader.get_bool()?;
+        for (name, value) in [
+            ("start time", experiment.start_time),
+            ("time", time),
+            ("last successful time", last_successful_time),
+        ]
+        .into_iter()
+        .chain(experiment.stop_time.map(|stop| ("stop time", stop)))
+        {
+            if !value.is_finite() {
+                return Err(ModelError::new(format!(
+                    "serialised state has the {name} {value}, which is not finite"
+                )));
+            }
+        }
+        if let Some(tolerance) = experiment.tolerance {
+            if !(tolerance.is_finite() && tolerance > 0.0) {
+                return Err(ModelError::new(format!(
+                    "serialised state has the tolerance {tolerance}; it must be positive and finite"
+                )));
+            }
+        }
         let mut model = self.simulation.model.clone();
         model.deserialize_state(&mut reader)?;
         reader.finish()?;
+        check_settable_values(&self.table, &model)?;
         Ok(Simulation {
             model,
             phase,
@@ -968,6 +990,35 @@ impl<M: CoSimModel> Instance<M> {
             needs_initialize,
         })
     }
+}
+
+/// Every Real, Integer and Enumeration parameter and input of a deserialised `model` passes the
+/// checks of fmi2SetReal / fmi2SetInteger (finite, within min/max, an enumeration item), so that
+/// a crafted state cannot bring in what a set call would refuse.
+fn check_settable_values<M: CoSimModel>(
+    table: &VariableTable,
+    model: &M,
+) -> Result<(), ModelError> {
+    for variable in table.variables() {
+        if !matches!(variable.causality, Causality::Parameter | Causality::Input) {
+            continue;
+        }
+        let reference = variable.value_reference;
+        let problem = match &variable.variable_type {
+            VariableType::Real => check_real(table, variable, model.get_real(reference)?),
+            VariableType::Integer | VariableType::Enumeration(_) => {
+                check_integer(table, variable, model.get_integer(reference)?)
+            }
+            VariableType::Boolean | VariableType::String => Ok(()),
+        };
+        problem.map_err(|problem| {
+            ModelError::new(format!(
+                "serialised state refused: {} {problem}",
+                variable.name
+            ))
+        })?;
+    }
+    Ok(())
 }
 
 fn serialize<M: CoSimModel>(simulation: &Simulation<M>, guid_hash: u64) -> Vec<u8> {

@@ -216,6 +216,9 @@ impl VehicleFmu {
                 return Ok(Arc::clone(&built.model));
             }
         }
+        configuration
+            .profiles
+            .check_files_without_content(&self.resources)?;
         let model = Arc::new(configuration.build_model(&self.resources)?);
         self.built = Some(Arc::new(BuiltModel {
             key,
@@ -663,6 +666,24 @@ impl CoSimModel for VehicleFmu {
             next_step: input.get_f64()?,
             previous_error: input.get_f64()?,
         };
+        if let Some(k) = state.iter().position(|value| !value.is_finite()) {
+            return Err(ModelError::new(format!(
+                "serialised state refused: the state {} = {} is not finite",
+                STATE_TABLE[k].name, state[k]
+            )));
+        }
+        if !(time.is_finite()
+            && controller.next_step.is_finite()
+            && controller.next_step >= 0.0
+            && controller.previous_error.is_finite()
+            && controller.previous_error > 0.0)
+        {
+            return Err(ModelError::new(format!(
+                "serialised state refused: time {time} s, adaptive step {} s and error {} must be \
+                 finite (the step non-negative, the error positive)",
+                controller.next_step, controller.previous_error
+            )));
+        }
         let configuration = self.parameters.configuration();
         let model = self.model_for(&configuration).map_err(|message| {
             ModelError::new(format!(

@@ -22,9 +22,11 @@ use crate::contact::creep::ContactParameters;
 use crate::contact::elastic::{ContactModel, QuasiElasticParameters};
 use crate::contact::geometry::{ContactSetup, MBENCH_UIC60_PROFILE_INCLINATION};
 use crate::contact::pair::ProfilePair;
-use crate::contact::table::TableRange;
-use crate::simulation::Integrator;
-use crate::solve::dopri::Tolerances;
+use crate::contact::table::{TableRange, MAX_TABLE_HALF_WIDTH, MAX_TABLE_STEP, MIN_TABLE_STEP};
+use crate::simulation::{Integrator, MAX_RK4_STEP, MIN_RK4_STEP};
+use crate::solve::dopri::{
+    Tolerances, ABSOLUTE_TOLERANCE_RANGE, RELATIVE_TOLERANCE_RANGE, STEP_RANGE,
+};
 use crate::track::{
     CurveGeometry, CurveLayout, Track, TransitionShape, DEFAULT_RAIL_CENTRE_DISTANCE,
     MAX_SUPERELEVATION,
@@ -1168,16 +1170,16 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "contact_table.half_width",
         "m",
-        NON_NEGATIVE,
-        ANY,
+        Some(10.0 * MIN_TABLE_STEP),
+        Some(MAX_TABLE_HALF_WIDTH),
         "largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded",
         contact_table.half_width
     ),
     real!(
         "contact_table.step",
         "m",
-        NON_NEGATIVE,
-        ANY,
+        Some(MIN_TABLE_STEP),
+        Some(MAX_TABLE_STEP),
         "grid step of the contact table",
         contact_table.step
     ),
@@ -1304,40 +1306,40 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "integrator.step",
         "s",
-        NON_NEGATIVE,
-        Some(0.1),
+        Some(MIN_RK4_STEP),
+        Some(MAX_RK4_STEP),
         "step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step",
         integrator.step
     ),
     real!(
         "integrator.relative_tolerance",
         "1",
-        NON_NEGATIVE,
-        ANY,
+        Some(RELATIVE_TOLERANCE_RANGE.0),
+        Some(RELATIVE_TOLERANCE_RANGE.1),
         "relative tolerance per state of the adaptive method",
         integrator.tolerances.relative
     ),
     real!(
         "integrator.absolute_tolerance",
         "",
-        NON_NEGATIVE,
-        ANY,
+        Some(ABSOLUTE_TOLERANCE_RANGE.0),
+        Some(ABSOLUTE_TOLERANCE_RANGE.1),
         "absolute tolerance per state of the adaptive method, in the state's SI unit",
         integrator.tolerances.absolute
     ),
     real!(
         "integrator.max_step",
         "s",
-        NON_NEGATIVE,
-        ANY,
+        Some(STEP_RANGE.0),
+        Some(STEP_RANGE.1),
         "largest step of the adaptive method",
         integrator.tolerances.max_step
     ),
     real!(
         "integrator.min_step",
         "s",
-        NON_NEGATIVE,
-        ANY,
+        Some(STEP_RANGE.0),
+        Some(STEP_RANGE.1),
         "smallest step of the adaptive method before a step is discarded",
         integrator.tolerances.min_step
     ),

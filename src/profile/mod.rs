@@ -220,6 +220,38 @@ impl ProfileError {
         self.line
     }
 
+    /// The error as `source:line: fault` with nothing of the file's content: every quoted
+    /// excerpt of the message (`'…'`, in which [`excerpt`] escapes any quote) is replaced by
+    /// `'…'`. For logs that must not repeat a file's bytes (the FMU's, whose profile files are
+    /// named by a master's string parameter).
+    pub fn without_content(&self) -> String {
+        let mut fault = String::with_capacity(self.message.len());
+        let mut chars = self.message.chars();
+        while let Some(c) = chars.next() {
+            fault.push(c);
+            if c == '\'' {
+                fault.push_str("…'");
+                // Skip to the closing quote, over escapes; an unclosed quote hides the rest.
+                while let Some(inner) = chars.next() {
+                    match inner {
+                        '\\' => {
+                            chars.next();
+                        }
+                        '\'' => break,
+                        _ => {}
+                    }
+                }
+            }
+        }
+        match self.line {
+            Some(line) => format!(
+                "{}:{line}: {fault} (file content not shown)",
+                self.source_name
+            ),
+            None => format!("{}: {fault}", self.source_name),
+        }
+    }
+
     /// What is wrong and what is allowed, without the source and line prefix.
     pub fn message(&self) -> &str {
         &self.message
@@ -312,6 +344,21 @@ fn excerpt(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn without_content_keeps_source_line_and_fault_but_no_quoted_text() {
+        let secret = "top secret, with a quote ' and a \\ backslash";
+        let err = ProfileError::new(
+            "p.prw",
+            Some(3),
+            format!("value '{}' of x is not a finite number", excerpt(secret)),
+        );
+        let shown = err.without_content();
+        assert_eq!(
+            shown,
+            "p.prw:3: value '…' of x is not a finite number (file content not shown)"
+        );
+    }
 
     #[test]
     fn display_has_source_line_and_message() {

@@ -68,18 +68,38 @@ impl Default for Tolerances {
     }
 }
 
+/// Range of the relative tolerance: below 1e-12 the error estimate is dominated by the
+/// rounding of f64 arithmetic (unit round-off 1.1e-16 times the sums of a step) and the step
+/// collapses; above 0.1 the error control no longer controls anything.
+pub const RELATIVE_TOLERANCE_RANGE: (f64, f64) = (1e-12, 0.1);
+/// Range of the absolute tolerance, in the states' SI units (m, rad, m/s, rad/s): 1e-15 is far
+/// below any motion the model resolves; above 0.1 (100 mm, 0.1 rad) nothing is controlled.
+pub const ABSOLUTE_TOLERANCE_RANGE: (f64, f64) = (1e-15, 0.1);
+/// Range of the smallest and largest step, s: 1e-12 s is a million times below the period of the
+/// fastest mode of the vehicle (~1e-4 s at 1 kHz), and a step beyond 1 s skips every mode.
+pub const STEP_RANGE: (f64, f64) = (1e-12, 1.0);
+
 impl Tolerances {
-    /// Checks that every setting is positive, finite and consistent.
+    /// Checks that every setting is finite, within its range (the constants above, which give
+    /// the reasons) and consistent; the message names the setting.
     pub fn validate(&self) -> Result<(), String> {
-        for (name, value) in [
-            ("relative", self.relative),
-            ("absolute", self.absolute),
-            ("max_step", self.max_step),
-            ("min_step", self.min_step),
+        for (name, value, (low, high)) in [
+            (
+                "relative tolerance",
+                self.relative,
+                RELATIVE_TOLERANCE_RANGE,
+            ),
+            (
+                "absolute tolerance",
+                self.absolute,
+                ABSOLUTE_TOLERANCE_RANGE,
+            ),
+            ("max_step", self.max_step, STEP_RANGE),
+            ("min_step", self.min_step, STEP_RANGE),
         ] {
-            if !(value.is_finite() && value > 0.0) {
+            if !(value.is_finite() && value >= low && value <= high) {
                 return Err(format!(
-                    "adaptive integrator setting {name} = {value} must be positive and finite"
+                    "adaptive integrator {name} = {value} must lie in [{low:e}, {high:e}]"
                 ));
             }
         }
@@ -122,17 +142,19 @@ pub struct Statistics {
     pub rejected: u64,
 }
 
-/// Integrates from `t0` to exactly `t1`, calling `observe(t, x)` after every accepted step.
-/// On failure `x` holds the state of the last accepted step.
+/// Integrates `x` over `span` (from its start to exactly its end) in at most `max_steps` steps
+/// (accepted and rejected), calling `observe(t, x)` after every accepted step. On failure `x`
+/// holds the state of the last accepted step.
 pub fn integrate<S: OdeSystem<N>, const N: usize>(
     system: &S,
     tolerances: &Tolerances,
     controller: &mut Controller,
-    t0: f64,
     x: &mut [f64; N],
-    t1: f64,
+    span: std::ops::Range<f64>,
+    max_steps: u64,
     mut observe: impl FnMut(f64, &[f64; N]),
 ) -> Result<Statistics, IntegrationError<S::Error>> {
+    let (t0, t1) = (span.start, span.end);
     tolerances
         .validate()
         .map_err(IntegrationError::InvalidSetting)?;
@@ -153,6 +175,13 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
         initial_step(tolerances, x, &k[0])
     };
     while t < t1 {
+        let attempts = stats.accepted + stats.rejected;
+        if attempts >= max_steps {
+            return Err(IntegrationError::TooManySteps {
+                time: t,
+                steps: attempts,
+            });
+        }
         h = h.clamp(tolerances.min_step, tolerances.max_step);
         let last = t + h >= t1 - 1e-12 * t1.abs().max(1.0);
         let step = if last { t1 - t } else { h };
@@ -258,9 +287,9 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut controller,
-            0.0,
             &mut x,
-            end,
+            0.0..end,
+            u64::MAX,
             |_, _| {},
         )
         .unwrap();
@@ -288,9 +317,9 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c1,
-            0.0,
             &mut one,
-            2.0,
+            0.0..2.0,
+            u64::MAX,
             |_, _| {},
         )
         .unwrap();
@@ -301,9 +330,9 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c1,
-            2.0,
             &mut one,
-            3.0,
+            2.0..3.0,
+            u64::MAX,
             |t, _| last = t,
         )
         .unwrap();
@@ -312,9 +341,9 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c2,
-            2.0,
             &mut two,
-            3.0,
+            2.0..3.0,
+            u64::MAX,
             |_, _| {},
         )
         .unwrap();
@@ -332,6 +361,36 @@ mod tests {
         };
         let mut x = [1.0, 0.0];
         let mut c = Controller::default();
-        assert!(integrate(&Oscillator, &bad, &mut c, 0.0, &mut x, 1.0, |_, _| {}).is_err());
+        assert!(integrate(
+            &Oscillator,
+            &bad,
+            &mut c,
+            &mut x,
+            0.0..1.0,
+            u64::MAX,
+            |_, _| {}
+        )
+        .is_err());
+    }
+
+    #[test]
+    fn stops_when_the_step_budget_is_used() {
+        let mut x = [1.0, 0.0];
+        let mut c = Controller::default();
+        let tolerances = Tolerances::default();
+        let error = integrate(
+            &Oscillator,
+            &tolerances,
+            &mut c,
+            &mut x,
+            0.0..100.0,
+            10,
+            |_, _| {},
+        )
+        .unwrap_err();
+        assert!(
+            matches!(error, IntegrationError::TooManySteps { steps: 10, time } if time > 0.0 && time < 100.0),
+            "{error:?}"
+        );
     }
 }

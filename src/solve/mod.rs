@@ -65,6 +65,14 @@ pub enum IntegrationError<E> {
         /// The rejected step size, s.
         step: f64,
     },
+    /// The adaptive integrator used its whole budget of steps (accepted and rejected) before
+    /// reaching the end time.
+    TooManySteps {
+        /// Time reached, s.
+        time: f64,
+        /// Steps tried.
+        steps: u64,
+    },
     /// A step size or tolerance is not positive and finite.
     InvalidSetting(String),
 }
@@ -79,6 +87,10 @@ impl<E: std::fmt::Display> std::fmt::Display for IntegrationError<E> {
             IntegrationError::StepSizeUnderflow { time, step } => write!(
                 f,
                 "at t = {time:.6} s: the adaptive step size fell to {step:.3e} s"
+            ),
+            IntegrationError::TooManySteps { time, steps } => write!(
+                f,
+                "at t = {time:.6} s: the adaptive integrator used its {steps} steps for one advance"
             ),
             IntegrationError::InvalidSetting(message) => f.write_str(message),
         }

@@ -2,6 +2,7 @@
 //! §3; Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 1993, §II.1).
 
 use super::{combine, evaluate, IntegrationError, OdeSystem};
+use nalgebra::Complex;
 
 /// One classical Runge–Kutta step of size `h` from `(t, x)`.
 #[inline]
@@ -73,6 +74,51 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     Ok(())
 }
 
+/// The RK4 amplification factor `R(z) = 1 + z + z²/2 + z³/6 + z⁴/24` of the linear test
+/// equation x' = λx at z = hλ (Hairer & Wanner, *Solving ODEs II*, 1996, §IV.2).
+fn amplification(z: Complex<f64>) -> f64 {
+    (1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6.0 + z / 24.0)))).norm()
+}
+
+/// A step outside the RK4 stability region for a decaying mode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Instability {
+    /// The decaying eigenvalue (Re λ < 0) amplified most by the step, 1/s.
+    pub eigenvalue: Complex<f64>,
+    /// The largest step at which every decaying eigenvalue has |R(hλ)| ≤ 1, times 0.9, s.
+    pub stable_step: f64,
+}
+
+/// Whether the step `h` amplifies a decaying mode (Re λ < 0, |R(hλ)| > 1) among `eigenvalues`;
+/// growing modes (Re λ ≥ 0) are physical and never counted. The stable step is found per
+/// eigenvalue by bisection along the ray hλ from 0 (inside the region) to |hλ| = 3 (outside:
+/// the region lies within |z| < 2.9).
+pub fn instability(eigenvalues: &[Complex<f64>], h: f64) -> Option<Instability> {
+    let decaying = eigenvalues.iter().filter(|l| l.re < 0.0 && l.norm() > 0.0);
+    let worst = decaying
+        .clone()
+        .map(|&l| (l, amplification(l * h)))
+        .filter(|(_, r)| *r > 1.0 + 1e-12)
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    let limit = |l: Complex<f64>| {
+        let (mut inside, mut outside) = (0.0, 3.0 / l.norm());
+        for _ in 0..60 {
+            let mid = 0.5 * (inside + outside);
+            if amplification(l * mid) <= 1.0 {
+                inside = mid;
+            } else {
+                outside = mid;
+            }
+        }
+        inside
+    };
+    let stable = decaying.map(|&l| limit(l)).fold(f64::INFINITY, f64::min);
+    Some(Instability {
+        eigenvalue: worst.0,
+        stable_step: 0.9 * stable,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -116,5 +162,23 @@ mod tests {
         assert!(integrate(&Oscillator, 0.0, &mut x, 1.0, 0.0, |_, _| {}).is_err());
         assert!(integrate(&Oscillator, 1.0, &mut x, 0.0, 0.1, |_, _| {}).is_err());
         assert!(integrate(&Oscillator, 0.0, &mut x, 1.0, f64::NAN, |_, _| {}).is_err());
+    }
+
+    #[test]
+    fn instability_is_found_for_decaying_modes_only() {
+        // On the real axis RK4 is stable for hλ ∈ [-2.785, 0] (Hairer & Wanner II, Fig. IV.2.1).
+        let fast = [Complex::new(-100.0, 0.0), Complex::new(3.0, 20.0)];
+        let found = instability(&fast, 0.05).expect("hλ = -5 lies outside the region");
+        assert_eq!(found.eigenvalue, fast[0]);
+        assert!(
+            (found.stable_step / 0.9 - 0.027853).abs() < 1e-5,
+            "{}",
+            found.stable_step
+        );
+        assert!(instability(&fast, 0.02).is_none(), "hλ = -2 lies inside");
+        assert!(
+            instability(&[Complex::new(50.0, 0.0)], 1.0).is_none(),
+            "a growing mode is physics, not numerics"
+        );
     }
 }

@@ -916,10 +916,12 @@ impl VehicleParameters {
             FileFormat::from_path(path).ok_or_else(|| ParameterError::UnknownExtension {
                 path: path.to_path_buf(),
             })?;
-        let text = std::fs::read_to_string(path).map_err(|error| ParameterError::Io {
-            path: path.to_path_buf(),
-            action: "read",
-            message: error.to_string(),
+        let text = crate::text_file::read_text_file(path, "parameter file").map_err(|message| {
+            ParameterError::Io {
+                path: path.to_path_buf(),
+                action: "read",
+                message,
+            }
         })?;
         let parsed = match format {
             FileFormat::Toml => Self::from_toml_str(&text),
