@@ -17,19 +17,26 @@ use std::sync::Arc;
 pub enum Integrator {
     /// Classical fourth-order Runge–Kutta with a fixed step (the paper's method, §3).
     Rk4 {
-        /// Step, s (the paper: 1 ms).
+        /// Step, s (the paper: 1 ms, also when left out of a file).
+        #[serde(default = "paper_step")]
         step: f64,
     },
     /// Dormand–Prince 5(4) with error control.
     DormandPrince {
-        /// Tolerances and step limits.
+        /// Tolerances and step limits (each left out takes its default).
+        #[serde(default)]
         tolerances: Tolerances,
     },
 }
 
+/// The paper's RK4 step, 1 ms (§3).
+fn paper_step() -> f64 {
+    1e-3
+}
+
 impl Default for Integrator {
     fn default() -> Self {
-        Integrator::Rk4 { step: 1e-3 }
+        Integrator::Rk4 { step: paper_step() }
     }
 }
 

@@ -85,3 +85,48 @@ impl NumericTable {
             .map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
 }
+
+/// A CSV file written row by row (the same text as [`NumericTable::to_csv`]), so that a long
+/// run's memory does not grow with its length.
+pub struct CsvWriter {
+    path: std::path::PathBuf,
+    out: std::io::BufWriter<std::fs::File>,
+    columns: usize,
+}
+
+impl CsvWriter {
+    /// Creates `path` and writes the header line.
+    pub fn create<S: AsRef<str>>(path: &Path, header: &[S]) -> Result<Self, String> {
+        let file = std::fs::File::create(path)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        let mut writer = CsvWriter {
+            path: path.to_path_buf(),
+            out: std::io::BufWriter::new(file),
+            columns: header.len(),
+        };
+        let names: Vec<&str> = header.iter().map(AsRef::as_ref).collect();
+        writer.line(&names.join(","))?;
+        Ok(writer)
+    }
+
+    fn line(&mut self, text: &str) -> Result<(), String> {
+        use std::io::Write as _;
+        writeln!(self.out, "{text}")
+            .map_err(|e| format!("cannot write {}: {e}", self.path.display()))
+    }
+
+    /// Appends a row (one value per column), values in shortest round-trip form.
+    pub fn push(&mut self, row: &[f64]) -> Result<(), String> {
+        debug_assert_eq!(row.len(), self.columns);
+        let cells: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
+        self.line(&cells.join(","))
+    }
+
+    /// Flushes the file.
+    pub fn finish(mut self) -> Result<(), String> {
+        use std::io::Write as _;
+        self.out
+            .flush()
+            .map_err(|e| format!("cannot write {}: {e}", self.path.display()))
+    }
+}

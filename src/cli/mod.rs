@@ -9,7 +9,7 @@ mod simulate;
 mod stability;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 pub use bench::BenchArgs;
@@ -81,8 +81,21 @@ pub struct OutputArgs {
     pub out: PathBuf,
 }
 
+/// Creates the output folder `dir` if needed and checks that a file can be written in it
+/// (by writing and removing a probe file), so that a command refuses an unusable folder before
+/// it computes anything.
+pub(crate) fn prepare_output_dir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| format!("cannot create the output folder {}: {e}", dir.display()))?;
+    let probe = dir.join(".railhunt-write-check");
+    std::fs::write(&probe, b"")
+        .and_then(|()| std::fs::remove_file(&probe))
+        .map_err(|e| format!("cannot write in the output folder {}: {e}", dir.display()))
+}
+
 /// `railhunt study`: the main job.
 fn study(output: &OutputArgs) -> Result<(), String> {
+    prepare_output_dir(&output.out)?;
     let contact_args = <ContactArgs as clap::FromArgMatches>::from_arg_matches(
         &<ContactArgs as clap::Args>::augment_args(clap::Command::new("contact"))
             .get_matches_from(["contact", "--out", &output.out.to_string_lossy()]),
@@ -106,7 +119,13 @@ fn study(output: &OutputArgs) -> Result<(), String> {
 /// Parses the arguments, runs the command and turns an error into a message on standard error
 /// and a non-zero exit status.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // A value such as `--gauge -1435` is a value (checked against its range), not an option.
+    let command = <Cli as clap::CommandFactory>::command()
+        .mut_subcommands(|subcommand| subcommand.allow_negative_numbers(true));
+    let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&command.get_matches()) {
+        Ok(cli) => cli,
+        Err(error) => error.exit(),
+    };
     let result = match cli.command {
         Command::Contact(args) => contact::run_contact(&args),
         Command::Conicity(args) => contact::run_conicity(&args),

@@ -5,7 +5,7 @@
 //! co-simulation master holds an FMU's inputs over a communication step: with the same output
 //! interval the FMU gives the same numbers.
 
-use super::csv::NumericTable;
+use super::csv::CsvWriter;
 use super::OutputArgs;
 use crate::analysis::equilibrium::quasi_static_state;
 use crate::configuration::Configuration;
@@ -13,6 +13,7 @@ use crate::contact::pair::current_directory;
 use crate::plot::{Figure, Panel, Series, SeriesStyle};
 use crate::simulation::Simulation;
 use crate::vehicle::model::{Diagnostics, Inputs, VehicleModel};
+use crate::vehicle::safety::EdgeWatch;
 use crate::vehicle::state::{index, State, STATE_COUNT, STATE_TABLE};
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -20,8 +21,12 @@ use std::sync::Arc;
 /// Arguments of `railhunt simulate`.
 #[derive(Debug, Clone, clap::Args)]
 pub struct SimulateArgs {
-    /// Parameter file (.toml or .json; every field optional). Default: the paper's vehicle on
-    /// its curve (R = 6000 m, h = 0.06 m) without wind, RK4 at 1 ms.
+    /// Parameter file (.toml or .json). Default: the paper's vehicle on its curve (R = 6000 m,
+    /// h = 0.06 m) without wind, RK4 at 1 ms. Every section and field may be left out and keeps
+    /// its default, except inside a variant the file names: `[track]` with kind = "circular"
+    /// needs radius and superelevation (kind = "transition" its whole layout), and
+    /// `[aero.model]` with kind = "constant" or "crosswind_table" needs its coefficients;
+    /// `[integrator]` with method = "rk4" or "dormand-prince" may leave out step or tolerances.
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Speed in km/h: a constant `300`, or a linear ramp over the run `200:400`.
@@ -150,13 +155,13 @@ impl WindProfile {
     }
 }
 
-/// One recorded sample.
-struct Sample {
-    time: f64,
-    inputs: Inputs,
-    state: State,
-    diagnostics: Diagnostics,
-}
+/// Most samples one run writes (duration / output interval, plus the start): an hour at the
+/// paper's 1 ms. A CSV row is about 2 kB, so this bounds simulation.csv to about 7 GB.
+pub const MAX_RUN_SAMPLES: f64 = 3_600_001.0;
+
+/// Most samples kept in memory for the figures: a longer run is thinned to every 2nd, 4th, …
+/// sample for them (the CSV has every sample), so memory does not grow with the duration.
+const MAX_PLOT_SAMPLES: usize = 10_000;
 
 /// The CSV header: time, inputs, every state, then per wheel N, Q, P, Q/P, unloading.
 fn header() -> Vec<String> {
@@ -186,10 +191,10 @@ fn header() -> Vec<String> {
     h
 }
 
-fn row(sample: &Sample) -> Vec<f64> {
-    let mut r = vec![sample.time, sample.inputs.speed, sample.inputs.crosswind];
-    r.extend_from_slice(&sample.state);
-    for w in &sample.diagnostics.wheelsets {
+fn row(time: f64, inputs: &Inputs, state: &State, diagnostics: &Diagnostics) -> Vec<f64> {
+    let mut r = vec![time, inputs.speed, inputs.crosswind];
+    r.extend_from_slice(state);
+    for w in &diagnostics.wheelsets {
         for wheel in [&w.left, &w.right] {
             r.extend_from_slice(&[
                 wheel.contact.normal_force,
@@ -203,14 +208,59 @@ fn row(sample: &Sample) -> Vec<f64> {
     r
 }
 
-/// Runs the simulation and returns the samples, and the failure if it stopped early.
+/// A sample kept for the figures: time, state.
+type PlotSample = (f64, State);
+
+/// The samples kept for the figures: every `stride`-th, at most [`MAX_PLOT_SAMPLES`].
+struct PlotHistory {
+    stride: u64,
+    samples: Vec<PlotSample>,
+}
+
+impl PlotHistory {
+    fn new() -> Self {
+        PlotHistory {
+            stride: 1,
+            samples: Vec::new(),
+        }
+    }
+
+    /// Offers sample number `index` (from 0).
+    fn offer(&mut self, index: u64, time: f64, state: &State) {
+        if index % self.stride != 0 {
+            return;
+        }
+        if self.samples.len() == MAX_PLOT_SAMPLES {
+            let kept: Vec<PlotSample> = self.samples.iter().step_by(2).copied().collect();
+            self.samples = kept;
+            self.stride *= 2;
+            if index % self.stride != 0 {
+                return;
+            }
+        }
+        self.samples.push((time, *state));
+    }
+}
+
+/// What a run wrote.
+struct RunOutcome {
+    samples: u64,
+    last_time: f64,
+    failure: Option<String>,
+    plot: PlotHistory,
+    warnings: EdgeWatch,
+}
+
+/// Runs the simulation, writing every sample to `csv` as it is computed (the memory does not
+/// depend on the duration) and each warning to standard error once per episode.
 fn run_samples(
     model: Arc<VehicleModel>,
     configuration: &Configuration,
     args: &SimulateArgs,
     speed: SpeedProfile,
     wind: WindProfile,
-) -> Result<(Vec<Sample>, Option<String>), String> {
+    csv: &mut CsvWriter,
+) -> Result<RunOutcome, String> {
     let inputs_at = |t: f64| Inputs {
         speed: speed.at(t),
         speed_rate: 0.0,
@@ -230,14 +280,37 @@ fn run_samples(
         inputs_at(0.0),
     )
     .map_err(|e| e.to_string())?;
-    let diagnostics = |t: f64, x: &State, u: &Inputs| model.diagnostics(t, x, u);
-    let first = diagnostics(0.0, &state, &inputs_at(0.0)).map_err(|e| e.to_string())?;
-    let mut samples = vec![Sample {
-        time: 0.0,
-        inputs: inputs_at(0.0),
-        state,
-        diagnostics: first,
-    }];
+    let mut outcome = RunOutcome {
+        samples: 0,
+        last_time: 0.0,
+        failure: None,
+        plot: PlotHistory::new(),
+        warnings: EdgeWatch::new(configuration.contact.friction_coefficient),
+    };
+    let mut record = |outcome: &mut RunOutcome,
+                      time: f64,
+                      inputs: &Inputs,
+                      state: &State|
+     -> Result<bool, String> {
+        let diagnostics = match model.diagnostics(time, state, inputs) {
+            Ok(diagnostics) => diagnostics,
+            Err(failure) => {
+                outcome.failure = Some(failure.to_string());
+                return Ok(false);
+            }
+        };
+        csv.push(&row(time, inputs, state, &diagnostics))?;
+        for warning in outcome.warnings.observe(time, &diagnostics) {
+            eprintln!("railhunt simulate: warning: {warning}");
+        }
+        outcome.plot.offer(outcome.samples, time, state);
+        outcome.samples += 1;
+        outcome.last_time = time;
+        Ok(true)
+    };
+    if !record(&mut outcome, 0.0, &inputs_at(0.0), &state)? {
+        return Ok(outcome);
+    }
     let intervals = (args.duration / args.output_interval - 1e-9).ceil() as u64;
     for k in 0..intervals {
         let start = k as f64 * args.output_interval;
@@ -249,20 +322,15 @@ fn run_samples(
         let held = inputs_at(start);
         simulation.set_inputs(held);
         if let Err(failure) = simulation.advance_to(end, |_, _| {}) {
-            return Ok((samples, Some(failure.to_string())));
+            outcome.failure = Some(failure.to_string());
+            return Ok(outcome);
         }
         let state = *simulation.state();
-        match diagnostics(end, &state, &held) {
-            Ok(d) => samples.push(Sample {
-                time: end,
-                inputs: held,
-                state,
-                diagnostics: d,
-            }),
-            Err(failure) => return Ok((samples, Some(failure.to_string()))),
+        if !record(&mut outcome, end, &held, &state)? {
+            return Ok(outcome);
         }
     }
-    Ok((samples, None))
+    Ok(outcome)
 }
 
 /// `railhunt simulate`.
@@ -282,8 +350,18 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
             args.output_interval
         ));
     }
+    let samples = (args.duration / args.output_interval - 1e-9).ceil() + 1.0;
+    if samples > MAX_RUN_SAMPLES {
+        return Err(format!(
+            "--duration {} s with --output-interval {} s needs {samples} samples; the limit is \
+             {MAX_RUN_SAMPLES} (an hour at 1 ms): choose a longer interval or a shorter run",
+            args.duration, args.output_interval
+        ));
+    }
     let speed = SpeedProfile::parse(&args.speed, args.duration)?;
     let wind = WindProfile::parse(args.wind, args.gust.as_deref())?;
+    let dir = &args.output.out;
+    super::prepare_output_dir(dir)?;
     let (configuration, base) = match &args.config {
         Some(path) => (
             Configuration::load(path)?,
@@ -294,43 +372,37 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None => (Configuration::default(), current_directory()),
     };
     let model = Arc::new(configuration.build_model(&base)?);
-    let (samples, failure) = run_samples(model, &configuration, args, speed, wind)?;
-
-    let dir = &args.output.out;
-    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-    let mut table = NumericTable::new(header());
-    for s in &samples {
-        table.push(row(s));
-    }
-    table.write_csv(&dir.join("simulation.csv"))?;
-    figures(&samples, dir)?;
-    let last = samples.last().map(|s| s.time).unwrap_or(0.0);
-    match failure {
+    let csv_path = dir.join("simulation.csv");
+    let mut csv = CsvWriter::create(&csv_path, &header())?;
+    let outcome = run_samples(model, &configuration, args, speed, wind, &mut csv)?;
+    csv.finish()?;
+    figures(&outcome.plot.samples, dir)?;
+    let (count, last) = (outcome.samples, outcome.last_time);
+    let warnings = outcome.warnings.summary();
+    match outcome.failure {
         None => {
             eprintln!(
-                "railhunt simulate: {} samples to t = {last:.3} s; wrote simulation.csv, time_histories.png, phase_planes.png in {}",
-                samples.len(),
+                "railhunt simulate: {count} samples to t = {last:.3} s; {warnings}; wrote simulation.csv, time_histories.png, phase_planes.png in {}",
                 dir.display()
             );
             Ok(())
         }
         Some(reason) => Err(format!(
-            "the simulation stopped: {reason}; the {} samples up to t = {last:.3} s are in {}",
-            samples.len(),
-            dir.join("simulation.csv").display()
+            "the simulation stopped: {reason}; the {count} samples up to t = {last:.3} s are in {} ({warnings})",
+            csv_path.display()
         )),
     }
 }
 
-fn figures(samples: &[Sample], dir: &std::path::Path) -> Result<(), String> {
-    let series = |label: String, f: &dyn Fn(&Sample) -> (f64, f64)| {
+fn figures(samples: &[PlotSample], dir: &std::path::Path) -> Result<(), String> {
+    let series = |label: String, f: &dyn Fn(&PlotSample) -> (f64, f64)| {
         Series::new(label, samples.iter().map(f).collect(), SeriesStyle::Line)
     };
     let over_time = |title: &str, y_label: &str, indices: &[usize], scale: f64, name: &str| {
         let mut panel = Panel::new(title, "time t [s]", y_label);
         for (k, &i) in indices.iter().enumerate() {
             panel.series.push(series(format!("{name} {}", k + 1), &|s| {
-                (s.time, s.state[i] * scale)
+                (s.0, s.1[i] * scale)
             }));
         }
         panel
@@ -371,7 +443,7 @@ fn figures(samples: &[Sample], dir: &std::path::Path) -> Result<(), String> {
         let mut panel = Panel::new(title, x_label, y_label);
         for (k, &i) in indices.iter().enumerate() {
             panel.series.push(series(format!("{name} {}", k + 1), &|s| {
-                (s.state[i] * 1e3, s.state[index::rate(i)] * 1e3)
+                (s.1[i] * 1e3, s.1[index::rate(i)] * 1e3)
             }));
         }
         panel

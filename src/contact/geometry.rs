@@ -50,7 +50,7 @@
 
 use super::elastic::{ContactModel, QuasiElasticSample, QuasiElasticSolver, SolveGuess};
 use super::spline::CubicSpline;
-use crate::profile::Profile;
+use crate::profile::{Profile, ProfileKind};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -383,6 +383,16 @@ impl ContactSolver {
         rail_right: &Profile,
     ) -> Result<ContactSolver, GeometryError> {
         setup.validate()?;
+        for (profile, role, position) in [
+            (wheel_left, ProfileKind::Wheel, "left wheel"),
+            (wheel_right, ProfileKind::Wheel, "right wheel"),
+            (rail_left, ProfileKind::Rail, "left rail"),
+            (rail_right, ProfileKind::Rail, "right rail"),
+        ] {
+            if let Some(problem) = profile.role_problem(role, position) {
+                return Err(GeometryError::Setup(problem));
+            }
+        }
         let tape_lateral = setup.tape_circle_lateral();
         let elastic = match &setup.contact_model {
             ContactModel::Rigid => None,

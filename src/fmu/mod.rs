@@ -62,6 +62,7 @@ use crate::fmi::model::{
 use crate::simulation::{Integrator, Simulation, SimulationFailure};
 use crate::solve::dopri::Controller;
 use crate::vehicle::model::{Diagnostics, Inputs, VehicleModel};
+use crate::vehicle::safety::EdgeWatch;
 use crate::vehicle::state::{State, STATE_COUNT, STATE_TABLE};
 
 use parameters::{
@@ -179,6 +180,8 @@ struct Run {
     simulation: Simulation,
     /// Diagnostics at the current state and inputs, computed when first read.
     diagnostics: OnceCell<Result<Diagnostics, String>>,
+    /// The wheels' unloading and Nadal episodes, checked at every communication point.
+    watch: EdgeWatch,
 }
 
 /// The RailVehicle FMU: parameters, inputs, and after initialization the running simulation.
@@ -270,6 +273,7 @@ impl VehicleFmu {
         self.run = Some(Run {
             simulation,
             diagnostics: OnceCell::new(),
+            watch: EdgeWatch::new(configuration.contact.friction_coefficient),
         });
         Ok(report)
     }
@@ -579,7 +583,7 @@ impl CoSimModel for VehicleFmu {
         &mut self,
         current_time: f64,
         step_size: f64,
-        _log: &mut ModelLog<'_>,
+        log: &mut ModelLog<'_>,
     ) -> StepOutcome {
         let inputs = self.inputs();
         let Some(run) = self.run.as_mut() else {
@@ -593,7 +597,21 @@ impl CoSimModel for VehicleFmu {
         }
         run.diagnostics = OnceCell::new();
         match simulation.advance_to(current_time + step_size, |_, _| {}) {
-            Ok(()) => StepOutcome::Ok,
+            Ok(()) => {
+                // The wheel forces at the new communication point, kept for the getters.
+                let forces = run.diagnostics.get_or_init(|| {
+                    simulation
+                        .model()
+                        .diagnostics(simulation.time(), simulation.state(), &inputs)
+                        .map_err(|failure| failure.to_string())
+                });
+                if let Ok(diagnostics) = forces {
+                    for warning in run.watch.observe(simulation.time(), diagnostics) {
+                        log.warning(warning);
+                    }
+                }
+                StepOutcome::Ok
+            }
             Err(SimulationFailure::Setting(message)) => StepOutcome::Error(message),
             Err(failure) => StepOutcome::Discard(Discard {
                 reason: failure.to_string(),
@@ -697,6 +715,7 @@ impl CoSimModel for VehicleFmu {
         self.run = Some(Run {
             simulation,
             diagnostics: OnceCell::new(),
+            watch: EdgeWatch::new(configuration.contact.friction_coefficient),
         });
         Ok(())
     }

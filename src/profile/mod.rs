@@ -187,7 +187,49 @@ impl Profile {
     pub fn source_frame(&self) -> SourceFrame {
         self.source_frame
     }
+
+    /// Why this profile cannot serve as the `role` of a wheelset's `position` (e.g. "left
+    /// wheel"), or `None`: its source declares the other kind, or its shape is the other's. With
+    /// `z` up a rail head is highest inside its width and falls off at both ends, while a wheel
+    /// is lowest inside (the flange tip, ~28 mm below the tread) and rises towards both ends; a
+    /// profile upside down (`z` downward) has the other's shape. Shapes without an inner
+    /// extreme (a cone, a flat) fit either role. [`SHAPE_TOLERANCE_M`] keeps measuring noise
+    /// from counting as an extreme.
+    pub fn role_problem(&self, role: ProfileKind, position: &str) -> Option<String> {
+        if let Some(kind) = self.kind.filter(|kind| *kind != role) {
+            return Some(format!(
+                "the {position} profile {} is a {kind} profile (its file declares it so); give it as a {kind}",
+                self.name
+            ));
+        }
+        let (first, last) = (self.z[0], self.z[self.z.len() - 1]);
+        let highest = self.z.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        let lowest = self.z.iter().copied().fold(f64::INFINITY, f64::min);
+        let crest = highest > first.max(last) + SHAPE_TOLERANCE_M;
+        let trough = lowest < first.min(last) - SHAPE_TOLERANCE_M;
+        let looks_like = match (crest, trough) {
+            (true, false) => ProfileKind::Rail,
+            (false, true) => ProfileKind::Wheel,
+            _ => return None,
+        };
+        (looks_like != role).then(|| {
+            let shape = match looks_like {
+                ProfileKind::Rail => "highest inside and lower at both ends, as a rail head",
+                ProfileKind::Wheel => "lowest inside and higher at both ends, as a wheel flange",
+            };
+            format!(
+                "the {position} profile {} is shaped {shape}: a {looks_like} profile given as a {role}, \
+                 or a {role} profile upside down (z downward where z upward is expected)",
+                self.name
+            )
+        })
+    }
 }
+
+/// Height above its ends an inner extreme of a profile must reach to count as a crest or a
+/// trough in [`Profile::role_problem`], m: 1 mm is far above measuring noise (µm) and far below
+/// a rail crown's fall to its sides or a flange's depth (over 10 mm).
+pub const SHAPE_TOLERANCE_M: f64 = 1e-3;
 
 /// Error while reading or validating a profile.
 ///
