@@ -98,3 +98,159 @@ fn a_speed_without_a_limit_cycle_is_said_so_with_the_speeds_that_have_one() {
     );
     assert!(!out.exists(), "nothing is written");
 }
+
+#[test]
+fn a_negative_value_is_a_range_error_not_an_unknown_argument() {
+    let out = scratch("negative");
+    let (ok, stderr) = railhunt(&[
+        "contact",
+        "--gauge",
+        "-1435",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("--gauge") && stderr.contains("-1435") && !stderr.contains("unexpected"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn a_contact_table_step_or_a_run_beyond_the_limits_is_refused_before_any_work() {
+    let out = scratch("limits");
+    let out = out.to_str().unwrap();
+    let (ok, stderr) = railhunt(&["contact", "--step", "1e-9", "--out", out]);
+    assert!(!ok && stderr.contains("contact table step"), "{stderr}");
+    let (ok, stderr) = railhunt(&["contact", "--range", "1e9", "--out", out]);
+    assert!(!ok && stderr.contains("half width"), "{stderr}");
+    let (ok, stderr) = railhunt(&[
+        "simulate",
+        "--duration",
+        "3600",
+        "--output-interval",
+        "1e-5",
+        "--out",
+        out,
+    ]);
+    assert!(
+        !ok && stderr.contains("360000001 samples") && stderr.contains("limit is 3600001"),
+        "{stderr}"
+    );
+    let dir = scratch("limits-config");
+    std::fs::create_dir_all(&dir).unwrap();
+    let config = dir.join("fine.toml");
+    std::fs::write(&config, "[contact_table]\nstep = 1e-12\n").unwrap();
+    let (ok, stderr) = railhunt(&[
+        "simulate",
+        "--config",
+        config.to_str().unwrap(),
+        "--out",
+        out,
+    ]);
+    assert!(!ok && stderr.contains("contact table step"), "{stderr}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_configuration_that_is_not_a_regular_file_is_refused_before_it_is_opened() {
+    let out = scratch("fifo");
+    let (ok, stderr) = railhunt(&[
+        "simulate",
+        "--config",
+        "/dev/zero",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok && stderr.contains("not a regular file"), "{stderr}");
+    let (ok, stderr) = railhunt(&["critical-speed", "--case", "all", "--cases", "/dev/zero"]);
+    assert!(!ok && stderr.contains("not a regular file"), "{stderr}");
+}
+
+#[test]
+fn an_output_folder_that_cannot_be_created_is_reported_before_the_computation() {
+    let dir = scratch("unwritable");
+    std::fs::create_dir_all(&dir).unwrap();
+    let blocker = dir.join("a-file");
+    std::fs::write(&blocker, "not a folder").unwrap();
+    let out = blocker.join("out");
+    let out = out.to_str().unwrap();
+    for args in [
+        vec!["critical-speed", "--case", "all", "--out", out],
+        vec!["bifurcation", "--case", "all", "--out", out],
+        vec![
+            "limit-cycle",
+            "--case",
+            "no-aero",
+            "--speed",
+            "480",
+            "--out",
+            out,
+        ],
+        vec!["pairing", "--out", out],
+        vec!["simulate", "--out", out],
+    ] {
+        let (ok, stderr) = railhunt(&args);
+        assert!(!ok, "{args:?}");
+        assert!(
+            stderr.contains("cannot create the output folder") && !stderr.contains("pairs on"),
+            "{args:?}: {stderr}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_wheel_given_as_a_rail_or_a_profile_upside_down_is_named_as_such() {
+    let root = env!("CARGO_MANIFEST_DIR");
+    let out = scratch("roles");
+    let out = out.to_str().unwrap();
+    let wheel_file = format!("{root}/resources/profiles/MBench_S1002_v3.prw");
+    let (ok, stderr) = railhunt(&["contact", "--rail", &wheel_file, "--out", out]);
+    assert!(!ok && stderr.contains("is a wheel profile"), "{stderr}");
+    let rail_table = format!("{root}/resources/en15302/SUIC519A.dat");
+    let (ok, stderr) = railhunt(&["contact", "--wheel-left", &rail_table, "--out", out]);
+    assert!(
+        !ok && stderr.contains("as a rail head") && stderr.contains("upside down"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn the_config_help_and_the_loader_agree_on_the_optional_fields() {
+    let output = Command::new(env!("CARGO_BIN_EXE_railhunt"))
+        .args(["help", "simulate"])
+        .output()
+        .unwrap();
+    let help = String::from_utf8_lossy(&output.stdout).replace('\n', " ");
+    assert!(help.contains("needs radius and superelevation"), "{help}");
+    let dir = scratch("optional");
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("out");
+    let run = |text: &str| {
+        let config = dir.join("c.toml");
+        std::fs::write(&config, text).unwrap();
+        railhunt(&[
+            "simulate",
+            "--config",
+            config.to_str().unwrap(),
+            "--duration",
+            "0.002",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+    };
+    // Said to be optional: accepted.
+    for text in [
+        "[integrator]\nmethod = \"rk4\"\n",
+        "[integrator]\nmethod = \"dormand-prince\"\n",
+        "[track]\nkind = \"straight\"\n",
+    ] {
+        let (ok, stderr) = run(text);
+        assert!(ok, "{text}: {stderr}");
+    }
+    // Said to be needed: refused, naming the field.
+    let (ok, stderr) = run("[track]\nkind = \"circular\"\n");
+    assert!(!ok && stderr.contains("radius"), "{stderr}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1019,3 +1019,156 @@ fn two_instances_in_one_process_are_independent() {
         assert_bits_equal(&[fast.states()], &[fast_alone[k]]);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Hostile input (issue 13): bounded work, honest diagnoses, validated states
+// ---------------------------------------------------------------------------------------------
+
+#[test]
+fn a_contact_table_too_fine_or_too_wide_is_refused_within_its_declared_range_or_by_its_sample_limit(
+) {
+    let instance = Fmu::new();
+    for (name, value) in [
+        ("contact_table.step", 1e-12),
+        ("contact_table.half_width", 1e6),
+    ] {
+        assert_eq!(instance.set_reals(&[name], &[value]), Fmi2Status::Error);
+        assert!(
+            instance.last_message().contains("outside the range"),
+            "{name}: {}",
+            instance.last_message()
+        );
+    }
+    // Each value within its range, together more samples than the limit.
+    instance.set_real("contact_table.step", 1e-6);
+    instance.set_real("contact_table.half_width", 0.05);
+    let mut instance = instance;
+    assert_eq!(instance.initialize(), Fmi2Status::Error);
+    let message = instance.last_message();
+    assert!(
+        message.contains("50000 samples") && message.contains("limit is 20000"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_communication_step_needing_more_internal_steps_than_the_limit_is_refused() {
+    for h in [1e300, 2000.0] {
+        let instance = Fmu::new();
+        instance.set_boolean("start_from_quasi_static", false);
+        let instance = instance.initialized();
+        assert_eq!(instance.step_status(0.0, h), Fmi2Status::Error);
+        let message = instance.last_message();
+        assert!(
+            message.contains("integrator steps") && message.contains("limit per advance"),
+            "{message}"
+        );
+    }
+}
+
+#[test]
+fn a_tiny_integrator_step_or_absurd_tolerances_are_refused_naming_them() {
+    let instance = Fmu::new();
+    assert_eq!(
+        instance.set_reals(&["integrator.step"], &[1e-12]),
+        Fmi2Status::Error
+    );
+    assert!(
+        instance.last_message().contains("integrator.step"),
+        "{}",
+        instance.last_message()
+    );
+    for (name, value) in [
+        ("integrator.relative_tolerance", 1e-300),
+        ("integrator.absolute_tolerance", 1e300),
+        ("integrator.min_step", 1e-300),
+    ] {
+        assert_eq!(instance.set_reals(&[name], &[value]), Fmi2Status::Error);
+        assert!(
+            instance.last_message().contains(name),
+            "{}",
+            instance.last_message()
+        );
+    }
+}
+
+#[test]
+fn an_unstable_rk4_step_is_discarded_as_numerical_instability_with_a_stable_step() {
+    let instance = Fmu::new();
+    instance.set_boolean("start_from_quasi_static", false);
+    instance.set_real("integrator.step", 0.05);
+    let instance = instance.initialized();
+    assert_eq!(instance.step_status(0.0, 5.0), Fmi2Status::Discard);
+    let message = instance.last_message();
+    assert!(
+        message.contains("numerically unstable")
+            && message.contains("would be stable")
+            && !message.contains("contact table"),
+        "{message}"
+    );
+}
+
+/// The offset of the only occurrence of `value`'s bytes in `bytes`.
+fn unique_offset(bytes: &[u8], value: f64) -> usize {
+    let pattern = value.to_bits().to_le_bytes();
+    let found: Vec<usize> = bytes
+        .windows(8)
+        .enumerate()
+        .filter(|(_, window)| *window == pattern)
+        .map(|(offset, _)| offset)
+        .collect();
+    assert_eq!(found.len(), 1, "{value} occurs at {found:?}");
+    found[0]
+}
+
+#[test]
+fn a_crafted_state_with_a_nan_speed_and_a_valid_checksum_is_refused() {
+    let speed = 77.123_456_789_012_3;
+    let instance = Fmu::new();
+    instance.set_boolean("start_from_quasi_static", false);
+    let mut instance = instance.initialized();
+    instance.step(1e-3, speed, 0.0);
+    let state = instance.get_state();
+    let mut bytes = instance.serialize(state);
+    instance.free_state(state);
+    // The header is 32 bytes (magic, version, GUID hash, length, CRC-32 at 28), then the payload.
+    let offset = unique_offset(&bytes[32..], speed) + 32;
+    for (value, what) in [(f64::NAN, "not finite"), (1e9, "outside the range")] {
+        bytes[offset..offset + 8].copy_from_slice(&value.to_bits().to_le_bytes());
+        let checksum = railhunt::fmi::hash::crc32(&bytes[32..]);
+        bytes[28..32].copy_from_slice(&checksum.to_le_bytes());
+        let (status, restored) = instance.deserialize(&bytes);
+        assert_eq!(status, Fmi2Status::Error, "{value}");
+        assert!(restored.is_null());
+        let message = instance.last_message();
+        assert!(
+            message.contains("vehicle.v") && message.contains(what),
+            "{message}"
+        );
+    }
+    let before = instance.states();
+    instance.step(1e-3, speed, 0.0);
+    assert!(instance.states().iter().all(|v| v.is_finite()));
+    assert_ne!(instance.states(), before, "the instance went on");
+}
+
+#[test]
+fn a_file_that_is_not_a_profile_is_named_with_its_line_and_fault_but_not_quoted() {
+    let dir = std::env::temp_dir().join(format!("railhunt-fmu-secret-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("secret.prw");
+    std::fs::write(
+        &path,
+        "header.begin\n  version = 1\n  type = 1\nheader.end\nspline.begin\n  point.begin\n    0.0 CONFIDENTIAL-TOKEN-4711\n",
+    )
+    .unwrap();
+    let mut instance = Fmu::new();
+    instance.set_string("profiles.wheel_left", path.to_str().unwrap());
+    assert_eq!(instance.initialize(), Fmi2Status::Error);
+    let message = instance.last_message();
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        message.contains("secret.prw:7") && !message.contains("CONFIDENTIAL"),
+        "{message}"
+    );
+}

@@ -170,7 +170,7 @@ pub fn run_conicity(args: &ConicityArgs) -> Result<(), String> {
 
 /// `railhunt contact`: writes `contact_table.csv`, `contact_jumps.csv` and `contact.png`.
 pub fn run_contact(args: &ContactArgs) -> Result<(), String> {
-    super::prepare_output_dir(&args.output.out)?;
+    super::check_output_dir(&args.output.out)?;
     let range = TableRange {
         half_width: args.range * 1e-3,
         step: args.step * 1e-3,

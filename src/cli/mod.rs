@@ -81,21 +81,40 @@ pub struct OutputArgs {
     pub out: PathBuf,
 }
 
-/// Creates the output folder `dir` if needed and checks that a file can be written in it
-/// (by writing and removing a probe file), so that a command refuses an unusable folder before
-/// it computes anything.
-pub(crate) fn prepare_output_dir(dir: &Path) -> Result<(), String> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| format!("cannot create the output folder {}: {e}", dir.display()))?;
-    let probe = dir.join(".railhunt-write-check");
+/// Checks, before a command computes anything, that its output folder `dir` can be created
+/// and written: the folder, or else its nearest existing ancestor, must be a folder in which a
+/// probe file can be created (and is removed again). Nothing is left behind: a command that
+/// fails later still writes nothing.
+pub(crate) fn check_output_dir(dir: &Path) -> Result<(), String> {
+    let mut existing = dir;
+    while !existing.exists() {
+        existing = match existing.parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => parent,
+            _ => Path::new("."),
+        };
+    }
+    if !existing.is_dir() {
+        return Err(format!(
+            "cannot create the output folder {}: {} is not a folder",
+            dir.display(),
+            existing.display()
+        ));
+    }
+    let probe = existing.join(format!(".railhunt-write-check-{}", std::process::id()));
     std::fs::write(&probe, b"")
         .and_then(|()| std::fs::remove_file(&probe))
-        .map_err(|e| format!("cannot write in the output folder {}: {e}", dir.display()))
+        .map_err(|e| {
+            format!(
+                "cannot create the output folder {}: {} is not writable ({e})",
+                dir.display(),
+                existing.display()
+            )
+        })
 }
 
 /// `railhunt study`: the main job.
 fn study(output: &OutputArgs) -> Result<(), String> {
-    prepare_output_dir(&output.out)?;
+    check_output_dir(&output.out)?;
     let contact_args = <ContactArgs as clap::FromArgMatches>::from_arg_matches(
         &<ContactArgs as clap::Args>::augment_args(clap::Command::new("contact"))
             .get_matches_from(["contact", "--out", &output.out.to_string_lossy()]),

@@ -373,7 +373,7 @@ pub fn run(args: &PairingArgs) -> Result<(), String> {
             MAX_SPEED / KMH
         ));
     }
-    super::prepare_output_dir(&args.out)?;
+    super::check_output_dir(&args.out)?;
     let mut pairs = builtin_pairs();
     pairs.extend(load_user_pairs(args.pairs.as_deref())?);
     eprintln!(

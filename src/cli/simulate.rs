@@ -361,7 +361,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
     let speed = SpeedProfile::parse(&args.speed, args.duration)?;
     let wind = WindProfile::parse(args.wind, args.gust.as_deref())?;
     let dir = &args.output.out;
-    super::prepare_output_dir(dir)?;
+    super::check_output_dir(dir)?;
     let (configuration, base) = match &args.config {
         Some(path) => (
             Configuration::load(path)?,
@@ -372,6 +372,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), String> {
         None => (Configuration::default(), current_directory()),
     };
     let model = Arc::new(configuration.build_model(&base)?);
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let csv_path = dir.join("simulation.csv");
     let mut csv = CsvWriter::create(&csv_path, &header())?;
     let outcome = run_samples(model, &configuration, args, speed, wind, &mut csv)?;

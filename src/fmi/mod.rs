@@ -57,7 +57,7 @@
 pub mod bytes;
 pub mod documentation;
 pub mod ffi;
-mod hash;
+pub mod hash;
 mod instance;
 mod logging;
 pub mod model;
