@@ -73,8 +73,8 @@ pub struct TableRange {
     pub step: f64,
 }
 
-/// Smallest table step, m: 1 µm is below the accuracy of measured profiles (points given to
-/// about 1 µm) and below [`LENGTH_TOLERANCE`]'s scale, so a finer grid tabulates only noise.
+/// Smallest table step, m: 1 µm is the accuracy of measured profiles (points given to about
+/// 1 µm) and twice the table's 0.5 µm interpolation tolerance; a finer grid tabulates noise.
 pub const MIN_TABLE_STEP: f64 = 1e-6;
 /// Largest table step, m: the contact jumps of a worn pair lie a few tenths of a millimetre
 /// apart; a coarser grid would have to be refined everywhere.

@@ -50,7 +50,9 @@
 //! - **FMU states**: a state is a copy of the model plus the layer's time and state machine;
 //!   fmi2SetFMUstate continues bit for bit. Serialised form: magic `RHFMI2ST`, format version
 //!   (u32), a 64-bit FNV-1a hash of the GUID, payload length (u64), CRC-32 of the payload, then
-//!   the payload; every mismatch is an fmi2Error and nothing changes.
+//!   the payload; every mismatch is an fmi2Error and nothing changes. A decoded state passes the
+//!   checks of the set calls (every Real and Integer parameter and input finite, within min/max,
+//!   an enumeration item; the times finite) or is refused the same way.
 //! - **Resources**: `fmuResourceLocation` may be `file:/p`, `file:///p` or `file://localhost/p`,
 //!   percent-encoded; NULL or empty means no resources (the model decides whether it needs them).
 

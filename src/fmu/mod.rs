@@ -33,7 +33,13 @@
 //!   points with the same held inputs to agree bit for bit. A failure of the physics (a wheelset
 //!   leaving the contact table, non-convergent normal forces, a state that is no longer finite,
 //!   the adaptive step collapsing) is fmi2Discard with the model kept at its last completed
-//!   integrator step (fmi2LastSuccessfulTime) and fmi2Terminated true.
+//!   integrator step (fmi2LastSuccessfulTime) and fmi2Terminated true; an RK4 step outside the
+//!   stability region of the model is reported as numerical instability with a stable step. A
+//!   step that needs more than [`MAX_STEPS_PER_ADVANCE`](crate::simulation::MAX_STEPS_PER_ADVANCE)
+//!   integrator steps is fmi2Error. At every communication point the wheel forces are checked:
+//!   a wheel fully unloaded for longer than
+//!   [`UNLOADED_WARNING_TIME`](crate::vehicle::safety::UNLOADED_WARNING_TIME) or a Q/P above
+//!   Nadal's limit is a warning (logStatusWarning, fmi2Warning) once per episode.
 //! - **Outputs and locals** are read from the state; the wheel forces and aerodynamic loads are
 //!   evaluated at the state and the current inputs when first read after a step or an input
 //!   change (one right-hand-side evaluation, none if they are not read). A value that is not
@@ -42,7 +48,10 @@
 //!   only the parameters and the 53 states. The serialised form (after the layer's header) is a
 //!   version byte, every parameter in registry order, the inputs, and if initialized the state,
 //!   the time and the adaptive controller's memory; deserialising rebuilds the model if its
-//!   parameters differ from the instance's.
+//!   parameters differ from the instance's. A state whose parameters or inputs a set call would
+//!   refuse (not finite, outside min/max), or whose states are not finite, is refused.
+//! - **Profile files** that are not profiles are reported by file, line and fault; nothing of
+//!   their content reaches the master's log.
 
 pub mod bench;
 pub mod parameters;

@@ -263,7 +263,7 @@ impl ProfileError {
     }
 
     /// The error as `source:line: fault` with nothing of the file's content: every quoted
-    /// excerpt of the message (`'…'`, in which [`excerpt`] escapes any quote) is replaced by
+    /// excerpt of the message (`'…'`, in which excerpts escape any quote) is replaced by
     /// `'…'`. For logs that must not repeat a file's bytes (the FMU's, whose profile files are
     /// named by a master's string parameter).
     pub fn without_content(&self) -> String {
