@@ -10,7 +10,7 @@ mod simulate;
 mod stability;
 
 use clap::{Parser, Subcommand, ValueEnum};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 pub use bench::BenchArgs;
@@ -87,8 +87,40 @@ pub struct OutputArgs {
     pub out: PathBuf,
 }
 
+/// Checks, before a command computes anything, that its output folder `dir` can be created
+/// and written: the folder, or else its nearest existing ancestor, must be a folder in which a
+/// probe file can be created (and is removed again). Nothing is left behind: a command that
+/// fails later still writes nothing.
+pub(crate) fn check_output_dir(dir: &Path) -> Result<(), String> {
+    let mut existing = dir;
+    while !existing.exists() {
+        existing = match existing.parent() {
+            Some(parent) if !parent.as_os_str().is_empty() => parent,
+            _ => Path::new("."),
+        };
+    }
+    if !existing.is_dir() {
+        return Err(format!(
+            "cannot create the output folder {}: {} is not a folder",
+            dir.display(),
+            existing.display()
+        ));
+    }
+    let probe = existing.join(format!(".railhunt-write-check-{}", std::process::id()));
+    std::fs::write(&probe, b"")
+        .and_then(|()| std::fs::remove_file(&probe))
+        .map_err(|e| {
+            format!(
+                "cannot create the output folder {}: {} is not writable ({e})",
+                dir.display(),
+                existing.display()
+            )
+        })
+}
+
 /// `railhunt study`: the main job.
 fn study(output: &OutputArgs) -> Result<(), String> {
+    check_output_dir(&output.out)?;
     let contact_args = <ContactArgs as clap::FromArgMatches>::from_arg_matches(
         &<ContactArgs as clap::Args>::augment_args(clap::Command::new("contact"))
             .get_matches_from(["contact", "--out", &output.out.to_string_lossy()]),
@@ -112,7 +144,13 @@ fn study(output: &OutputArgs) -> Result<(), String> {
 /// Parses the arguments, runs the command and turns an error into a message on standard error
 /// and a non-zero exit status.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    // A value such as `--gauge -1435` is a value (checked against its range), not an option.
+    let command = <Cli as clap::CommandFactory>::command()
+        .mut_subcommands(|subcommand| subcommand.allow_negative_numbers(true));
+    let cli = match <Cli as clap::FromArgMatches>::from_arg_matches(&command.get_matches()) {
+        Ok(cli) => cli,
+        Err(error) => error.exit(),
+    };
     let result = match cli.command {
         Command::Contact(args) => contact::run_contact(&args),
         Command::Conicity(args) => contact::run_conicity(&args),

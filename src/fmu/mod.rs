@@ -33,7 +33,13 @@
 //!   points with the same held inputs to agree bit for bit. A failure of the physics (a wheelset
 //!   leaving the contact table, non-convergent normal forces, a state that is no longer finite,
 //!   the adaptive step collapsing) is fmi2Discard with the model kept at its last completed
-//!   integrator step (fmi2LastSuccessfulTime) and fmi2Terminated true.
+//!   integrator step (fmi2LastSuccessfulTime) and fmi2Terminated true; an RK4 step outside the
+//!   stability region of the model is reported as numerical instability with a stable step. A
+//!   step that needs more than [`MAX_STEPS_PER_ADVANCE`](crate::simulation::MAX_STEPS_PER_ADVANCE)
+//!   integrator steps is fmi2Error. At every communication point the wheel forces are checked:
+//!   a wheel fully unloaded for longer than
+//!   [`UNLOADED_WARNING_TIME`](crate::vehicle::safety::UNLOADED_WARNING_TIME) or a Q/P above
+//!   Nadal's limit is a warning (logStatusWarning, fmi2Warning) once per episode.
 //! - **Outputs and locals** are read from the state; the wheel forces and aerodynamic loads are
 //!   evaluated at the state and the current inputs when first read after a step or an input
 //!   change (one right-hand-side evaluation, none if they are not read). A value that is not
@@ -42,7 +48,10 @@
 //!   only the parameters and the 53 states. The serialised form (after the layer's header) is a
 //!   version byte, every parameter in registry order, the inputs, and if initialized the state,
 //!   the time and the adaptive controller's memory; deserialising rebuilds the model if its
-//!   parameters differ from the instance's.
+//!   parameters differ from the instance's. A state whose parameters or inputs a set call would
+//!   refuse (not finite, outside min/max), or whose states are not finite, is refused.
+//! - **Profile files** that are not profiles are reported by file, line and fault; nothing of
+//!   their content reaches the master's log.
 
 pub mod bench;
 pub mod parameters;
@@ -62,6 +71,7 @@ use crate::fmi::model::{
 use crate::simulation::{Integrator, Simulation, SimulationFailure};
 use crate::solve::dopri::Controller;
 use crate::vehicle::model::{Diagnostics, Inputs, VehicleModel};
+use crate::vehicle::safety::EdgeWatch;
 use crate::vehicle::state::{State, STATE_COUNT, STATE_TABLE};
 
 use parameters::{
@@ -188,6 +198,8 @@ struct Run {
     simulation: Simulation,
     /// Diagnostics at the current state and inputs, computed when first read.
     diagnostics: OnceCell<Result<Diagnostics, String>>,
+    /// The wheels' unloading and Nadal episodes, checked at every communication point.
+    watch: EdgeWatch,
 }
 
 /// The RailVehicle FMU: parameters, inputs, and after initialization the running simulation.
@@ -225,6 +237,9 @@ impl VehicleFmu {
                 return Ok(Arc::clone(&built.model));
             }
         }
+        configuration
+            .profiles
+            .check_files_without_content(&self.resources)?;
         let model = Arc::new(configuration.build_model(&self.resources)?);
         self.built = Some(Arc::new(BuiltModel {
             key,
@@ -276,6 +291,7 @@ impl VehicleFmu {
         self.run = Some(Run {
             simulation,
             diagnostics: OnceCell::new(),
+            watch: EdgeWatch::new(configuration.contact.friction_coefficient),
         });
         Ok(report)
     }
@@ -585,7 +601,7 @@ impl CoSimModel for VehicleFmu {
         &mut self,
         current_time: f64,
         step_size: f64,
-        _log: &mut ModelLog<'_>,
+        log: &mut ModelLog<'_>,
     ) -> StepOutcome {
         let inputs = self.inputs();
         let Some(run) = self.run.as_mut() else {
@@ -599,7 +615,21 @@ impl CoSimModel for VehicleFmu {
         }
         run.diagnostics = OnceCell::new();
         match simulation.advance_to(current_time + step_size, |_, _| {}) {
-            Ok(()) => StepOutcome::Ok,
+            Ok(()) => {
+                // The wheel forces at the new communication point, kept for the getters.
+                let forces = run.diagnostics.get_or_init(|| {
+                    simulation
+                        .model()
+                        .diagnostics(simulation.time(), simulation.state(), &inputs)
+                        .map_err(|failure| failure.to_string())
+                });
+                if let Ok(diagnostics) = forces {
+                    for warning in run.watch.observe(simulation.time(), diagnostics) {
+                        log.warning(warning);
+                    }
+                }
+                StepOutcome::Ok
+            }
             Err(SimulationFailure::Setting(message)) => StepOutcome::Error(message),
             Err(failure) => StepOutcome::Discard(Discard {
                 reason: failure.to_string(),
@@ -672,6 +702,24 @@ impl CoSimModel for VehicleFmu {
             next_step: input.get_f64()?,
             previous_error: input.get_f64()?,
         };
+        if let Some(k) = state.iter().position(|value| !value.is_finite()) {
+            return Err(ModelError::new(format!(
+                "serialised state refused: the state {} = {} is not finite",
+                STATE_TABLE[k].name, state[k]
+            )));
+        }
+        if !(time.is_finite()
+            && controller.next_step.is_finite()
+            && controller.next_step >= 0.0
+            && controller.previous_error.is_finite()
+            && controller.previous_error > 0.0)
+        {
+            return Err(ModelError::new(format!(
+                "serialised state refused: time {time} s, adaptive step {} s and error {} must be \
+                 finite (the step non-negative, the error positive)",
+                controller.next_step, controller.previous_error
+            )));
+        }
         let configuration = self.parameters.configuration();
         let model = self.model_for(&configuration).map_err(|message| {
             ModelError::new(format!(
@@ -685,6 +733,7 @@ impl CoSimModel for VehicleFmu {
         self.run = Some(Run {
             simulation,
             diagnostics: OnceCell::new(),
+            watch: EdgeWatch::new(configuration.contact.friction_coefficient),
         });
         Ok(())
     }
