@@ -9,16 +9,28 @@
 //! documentation/index.html
 //! ```
 //!
-//! Usage: `cargo run --release -p fmu-build [-- --update-model-description]`. With the flag the
+//! Usage: `cargo run --release -p fmu-build [-- --update-model-description] [--native]`.
+//!
+//! The packaged binary is portable: it is linked against glibc 2.17 (the manylinux2014
+//! baseline; RHEL/CentOS 7 and everything newer) with `cargo zigbuild --target
+//! x86_64-unknown-linux-gnu.2.17`, whose toolchain ([`portable`]) is installed from PyPI at the
+//! versions pinned in `fmu-build/portable-requirements.txt` into `target/zigenv` when missing.
+//! `--native` packages the host build instead (`cargo build --release`, linked against the
+//! build machine's glibc): faster to rebuild during development, but it may not load on an
+//! older Linux. With `--update-model-description` the
 //! reviewed copies `modelDescription/modelDescription.xml` and `docs/fmu-variables.md` and the
 //! table of inputs and outputs in the README's FMU section are rewritten as well (tests fail
-//! while any of them is stale). Entries are written in a fixed order
+//! while any of them is stale; the reviewed copy has no `generationDateAndTime`, the packaged
+//! one has the commit's date, see [`provenance`]). Entries are written in a fixed order
 //! with a fixed time stamp and fixed permissions, so the same sources give the same FMU. The
 //! cdylib is built in the same target directory (`CARGO_TARGET_DIR` or `target/`).
 
+mod portable;
+mod provenance;
+
 use railhunt::fmi::documentation::documentation_html;
 use railhunt::fmi::model::CoSimModel;
-use railhunt::fmi::model_description::generate;
+use railhunt::fmi::model_description::{generate, generate_dated};
 use railhunt::fmu::{
     variables_document, with_interface_table, VehicleFmu, MODEL_DESCRIPTION_PATH, README_PATH,
     RESOURCE_FILES, VARIABLES_DOCUMENT_PATH,
@@ -60,14 +72,30 @@ fn write_kept(root: &Path, relative: &str, contents: &str) -> Result<(), String>
     Ok(())
 }
 
+/// Builds the cdylib for the host (`cargo build --release`); returns the library's path.
+fn build_native(root: &Path, target: &Path) -> Result<PathBuf, String> {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let status = Command::new(cargo)
+        .args(["build", "--release", "--lib", "-p", "railhunt"])
+        .current_dir(root)
+        .status()
+        .map_err(|e| format!("cannot run cargo to build the cdylib: {e}"))?;
+    if !status.success() {
+        return Err("building the railhunt cdylib failed".to_string());
+    }
+    Ok(target.join("release").join("librailhunt.so"))
+}
+
 fn run() -> Result<PathBuf, String> {
     let mut update_description = false;
+    let mut native = false;
     for argument in std::env::args().skip(1) {
         match argument.as_str() {
             "--update-model-description" => update_description = true,
+            "--native" => native = true,
             other => {
                 return Err(format!(
-                    "unknown argument '{other}'; the only option is --update-model-description"
+                    "unknown argument '{other}'; the options are --update-model-description and --native"
                 ))
             }
         }
@@ -77,23 +105,24 @@ fn run() -> Result<PathBuf, String> {
         .map(PathBuf::from)
         .unwrap_or_else(|| root.join("target"));
 
-    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
-    let status = Command::new(cargo)
-        .args(["build", "--release", "--lib", "-p", "railhunt"])
-        .current_dir(&root)
-        .status()
-        .map_err(|e| format!("cannot run cargo to build the cdylib: {e}"))?;
-    if !status.success() {
-        return Err("building the railhunt cdylib failed".to_string());
-    }
-    let library = target.join("release").join("librailhunt.so");
+    let library = if native {
+        build_native(&root, &target)?
+    } else {
+        portable::build(&root, &target)?
+    };
     let binary = std::fs::read(&library)
         .map_err(|e| format!("cannot read the built library {}: {e}", library.display()))?;
 
-    let description = generate::<VehicleFmu>()?;
+    let generation_date = provenance::generation_date(&root)?;
+    let description = generate_dated::<VehicleFmu>(generation_date.as_deref())?;
     let documentation = documentation_html::<VehicleFmu>()?;
     if update_description {
-        write_kept(&root, MODEL_DESCRIPTION_PATH, &description.xml)?;
+        // The reviewed copy is undated, so that it does not go stale with every commit.
+        write_kept(
+            &root,
+            MODEL_DESCRIPTION_PATH,
+            &generate::<VehicleFmu>()?.xml,
+        )?;
         write_kept(&root, VARIABLES_DOCUMENT_PATH, &variables_document()?)?;
         let readme_path = root.join(README_PATH);
         let readme = std::fs::read_to_string(&readme_path)

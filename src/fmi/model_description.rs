@@ -31,13 +31,62 @@ pub struct GeneratedDescription {
     pub xml: String,
 }
 
-/// Checks the model's table and writes `modelDescription.xml` and its GUID.
+/// Checks the model's table and writes `modelDescription.xml` (without
+/// `generationDateAndTime`) and its GUID.
 pub fn generate<M: CoSimModel>() -> Result<GeneratedDescription, String> {
+    generate_dated::<M>(None)
+}
+
+/// As [`generate`], with `generationDateAndTime` set to `generation_date` (xs:dateTime, e.g.
+/// `2026-12-18T05:06:37+00:00`). The GUID does not depend on the date: it is the hash of the
+/// undated description, so the binary (which derives the GUID it accepts from the same table)
+/// and every packaging of the same sources agree.
+pub fn generate_dated<M: CoSimModel>(
+    generation_date: Option<&str>,
+) -> Result<GeneratedDescription, String> {
+    if let Some(date) = generation_date {
+        if !is_date_time(date) {
+            return Err(format!(
+                "generationDateAndTime '{date}' is not an xs:dateTime such as 2026-12-18T05:06:37+00:00"
+            ));
+        }
+    }
     let table = VariableTable::for_model::<M>()?;
-    let unsigned = render::<M>(&table, "")?;
+    let unsigned = render::<M>(&table, "", None)?;
     let guid = format_guid(fnv1a_128(unsigned.as_bytes()));
-    let xml = render::<M>(&table, &guid)?;
+    let xml = render::<M>(&table, &guid, generation_date)?;
     Ok(GeneratedDescription { table, guid, xml })
+}
+
+/// Whether `text` has the form `YYYY-MM-DDThh:mm:ss` with an optional fraction and an optional
+/// `Z` or `±hh:mm` zone (xs:dateTime, as `git log --format=%cI` writes it).
+fn is_date_time(text: &str) -> bool {
+    let digits =
+        |part: &str, count: usize| part.len() == count && part.bytes().all(|b| b.is_ascii_digit());
+    let Some((date, time)) = text.split_once('T') else {
+        return false;
+    };
+    let date_ok = {
+        let parts: Vec<&str> = date.split('-').collect();
+        parts.len() == 3 && digits(parts[0], 4) && digits(parts[1], 2) && digits(parts[2], 2)
+    };
+    let (clock, zone) = match time.find(['Z', '+', '-']) {
+        Some(at) => time.split_at(at),
+        None => (time, ""),
+    };
+    let (clock, fraction) = clock.split_once('.').unwrap_or((clock, "0"));
+    let clock_parts: Vec<&str> = clock.split(':').collect();
+    let clock_ok = clock_parts.len() == 3
+        && clock_parts.iter().all(|part| digits(part, 2))
+        && !fraction.is_empty()
+        && fraction.bytes().all(|b| b.is_ascii_digit());
+    let zone_ok = zone.is_empty()
+        || zone == "Z"
+        || (zone.len() == 6
+            && digits(&zone[1..3], 2)
+            && &zone[3..4] == ":"
+            && digits(&zone[4..], 2));
+    date_ok && clock_ok && zone_ok
 }
 
 /// `modelDescription.xml` of model `M`.
@@ -100,6 +149,11 @@ struct ModelDescriptionXml<'a> {
     license: Option<&'a str>,
     #[serde(rename = "@generationTool")]
     generation_tool: &'static str,
+    #[serde(
+        rename = "@generationDateAndTime",
+        skip_serializing_if = "Option::is_none"
+    )]
+    generation_date_and_time: Option<&'a str>,
     #[serde(rename = "@variableNamingConvention")]
     variable_naming_convention: &'static str,
     #[serde(rename = "@numberOfEventIndicators")]
@@ -447,7 +501,11 @@ fn model_structure(table: &VariableTable) -> ModelStructureXml {
     }
 }
 
-fn render<M: CoSimModel>(table: &VariableTable, guid: &str) -> Result<String, String> {
+fn render<M: CoSimModel>(
+    table: &VariableTable,
+    guid: &str,
+    generation_date: Option<&str>,
+) -> Result<String, String> {
     let units = M::units();
     let enumerations = M::enumeration_types();
     let experiment = M::default_experiment();
@@ -462,6 +520,7 @@ fn render<M: CoSimModel>(table: &VariableTable, guid: &str) -> Result<String, St
         copyright: non_empty(M::COPYRIGHT),
         license: non_empty(M::LICENSE),
         generation_tool: concat!("railhunt ", env!("CARGO_PKG_VERSION")),
+        generation_date_and_time: generation_date,
         variable_naming_convention: "structured",
         number_of_event_indicators: 0,
         co_simulation: CoSimulationXml {
@@ -600,6 +659,29 @@ mod tests {
             let text = real_text(value);
             assert_eq!(text.parse::<f64>().unwrap(), value, "{text}");
             assert!(!text.contains("inf") && !text.contains("NaN"));
+        }
+    }
+
+    #[test]
+    fn generation_dates_are_checked_as_xs_date_time() {
+        for good in [
+            "2026-12-18T05:06:37+00:00",
+            "2026-12-18T05:06:37Z",
+            "2026-12-18T05:06:37.25-05:30",
+            "2026-12-18T05:06:37",
+        ] {
+            assert!(is_date_time(good), "{good}");
+        }
+        for bad in [
+            "",
+            "2026-12-18",
+            "2026-12-18 05:06:37",
+            "18.12.2026T05:06:37",
+            "2026-12-18T05:06",
+            "2026-12-18T05:06:37+0000",
+            "2026-12-18T05:06:37.Z",
+        ] {
+            assert!(!is_date_time(bad), "{bad}");
         }
     }
 }
