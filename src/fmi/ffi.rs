@@ -311,9 +311,12 @@ pub unsafe extern "C" fn set_debug_logging<M: CoSimModel>(
                     }
                 }
             }
-            instance
-                .logger
-                .call(|| format!("{FUNCTION}(loggingOn={logging_on}, categories={names:?})"));
+            instance.logger.call(|| {
+                format!(
+                    "{FUNCTION}(loggingOn={logging_on}, categories={})",
+                    quoted_list(&names)
+                )
+            });
             instance.set_debug_logging(logging_on != FMI2_FALSE, &names)
         })
     }
@@ -388,6 +391,31 @@ pub unsafe extern "C" fn instantiate<M: CoSimModel>(
 
 type CText<'a> = Result<Option<&'a str>, std::str::Utf8Error>;
 
+/// A C string argument as the call trace shows it: `"text"` in double quotes, `NULL`, or
+/// `(not valid UTF-8)`.
+fn quoted_c_text(text: &CText<'_>) -> String {
+    match text {
+        Ok(Some(text)) => format!("\"{text}\""),
+        Ok(None) => "NULL".to_string(),
+        Err(_) => "(not valid UTF-8)".to_string(),
+    }
+}
+
+/// Values as the call trace shows them: `[1, 2, 3]`.
+fn listed<T: std::fmt::Display>(values: &[T]) -> String {
+    let items: Vec<String> = values.iter().map(ToString::to_string).collect();
+    format!("[{}]", items.join(", "))
+}
+
+/// Strings as the call trace shows them: `["a", "b"]`.
+fn quoted_list<T: AsRef<str>>(texts: &[T]) -> String {
+    let items: Vec<String> = texts
+        .iter()
+        .map(|text| format!("\"{}\"", text.as_ref()))
+        .collect();
+    format!("[{}]", items.join(", "))
+}
+
 fn create<M: CoSimModel>(
     logger: Logger,
     name: CText<'_>,
@@ -400,7 +428,10 @@ fn create<M: CoSimModel>(
     const FUNCTION: &str = "fmi2Instantiate";
     logger.call(|| {
         format!(
-            "{FUNCTION}(instanceName={name:?}, fmuType={fmu_type}, fmuGUID={guid:?}, fmuResourceLocation={location:?}, visible={visible}, loggingOn={logging_on})"
+            "{FUNCTION}(instanceName={}, fmuType={fmu_type}, fmuGUID={}, fmuResourceLocation={}, visible={visible}, loggingOn={logging_on})",
+            quoted_c_text(&name),
+            quoted_c_text(&guid),
+            quoted_c_text(&location)
         )
     });
     let refuse = |problem: String| {
@@ -571,7 +602,7 @@ macro_rules! getter {
                     let Some(values) = array_mut(&instance.logger, $name, "value", value, nvr) else {
                         return Fmi2Status::Error;
                     };
-                    instance.logger.call(|| format!(concat!($name, "(vr={:?})"), value_references));
+                    instance.logger.call(|| format!(concat!($name, "(vr={})"), listed(value_references)));
                     instance.$method(value_references, values)
                 })
             }
@@ -617,7 +648,7 @@ macro_rules! setter {
                     let Some(values) = array(&instance.logger, $name, "value", value, nvr) else {
                         return Fmi2Status::Error;
                     };
-                    instance.logger.call(|| format!(concat!($name, "(vr={:?}, value={:?})"), value_references, values));
+                    instance.logger.call(|| format!(concat!($name, "(vr={}, value={})"), listed(value_references), listed(values)));
                     instance.$method(value_references, values)
                 })
             }
@@ -677,9 +708,13 @@ pub unsafe extern "C" fn set_string<M: CoSimModel>(
                     }
                 }
             }
-            instance
-                .logger
-                .call(|| format!("{FUNCTION}(vr={value_references:?}, value={texts:?})"));
+            instance.logger.call(|| {
+                format!(
+                    "{FUNCTION}(vr={}, value={})",
+                    listed(value_references),
+                    quoted_list(&texts)
+                )
+            });
             instance.set_string(value_references, &texts)
         })
     }

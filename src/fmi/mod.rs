@@ -8,7 +8,9 @@
 //! - [`ffi`]: the C types and one generic `extern "C"` implementation per FMI function, with the
 //!   state machine, pointer checks, logging and panic containment;
 //! - [`bytes`]: the writer/reader models use to serialise their state;
-//! - [`resource`]: parsing of the `fmuResourceLocation` URI.
+//! - [`resource`]: parsing of the `fmuResourceLocation` URI;
+//! - [`structure`]: the order of the rows after their structured names (every record and array
+//!   element contiguous, §2.2.9).
 //!
 //! The crate exports exactly one set of `fmi2…` symbols: the vehicle model invokes
 //! [`export_fmi2!`](crate::export_fmi2) once for its model type. No global mutable state, no
@@ -63,6 +65,7 @@ mod logging;
 pub mod model;
 pub mod model_description;
 pub mod resource;
+pub mod structure;
 pub mod table;
 
 pub use logging::GENERIC_LOG_CATEGORIES;

@@ -11,6 +11,7 @@ use super::model::{
     Causality, CoSimModel, Dependencies, EnumerationType, Initial, StartValue, UnitDefinition,
     Variability, Variable, VariableType,
 };
+use super::structure::scattered_prefixes;
 
 /// A validated variable table with lookup by value reference.
 #[derive(Clone, Debug)]
@@ -60,6 +61,12 @@ impl VariableTable {
             ));
         }
         check_dependencies(&variables, &mut problems);
+        for prefix in scattered_prefixes(variables.iter().map(|variable| variable.name.as_ref())) {
+            problems.push(format!(
+                "the variables named '{prefix}…' are not one consecutive run (FMI 2.0.4 §2.2.9); \
+                 order the table with fmi::structure::grouped_by_structure"
+            ));
+        }
         if !problems.is_empty() {
             return Err(format!(
                 "the variable table has {} problem(s): {}",
