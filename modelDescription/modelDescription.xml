@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{cf38c7b0-5cdd-856d-8e7d-19a6f4c47b1d}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{54d4efcc-a074-81c1-936a-03e326c4346f}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -114,10 +114,139 @@
     <Category name="logAll" description="All categories"/>
     <Category name="logInitialization" description="the initial state: model build, quasi-static start, disturbance"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.001"/>
+  <DefaultExperiment startTime="0.0" stopTime="2.0" tolerance="1e-6" stepSize="0.001"/>
   <ModelVariables>
     <ScalarVariable name="vehicle.v" valueReference="1" description="V: running speed, held over each communication step (dV/dt = 0 inside a step)" causality="input" variability="continuous">
       <Real unit="m/s" displayUnit="km/h" min="0.1" max="150.0" nominal="69.44444444444444" start="69.44444444444444"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.axle_load" valueReference="101" description="W: static axle load (Appendix B); informative, the static loads follow from the masses" causality="parameter" variability="fixed">
+      <Real unit="N" min="1.0" start="110000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.gravity" valueReference="102" description="g: acceleration of gravity (standard gravity)" causality="parameter" variability="fixed">
+      <Real unit="m/s2" min="0.1" start="9.80665"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset.mass" valueReference="103" description="m_w: wheelset mass (Appendix B)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" start="1780.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset.roll_inertia" valueReference="104" description="I_wx: wheelset roll moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="967.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset.spin_inertia" valueReference="105" description="I_wy: wheelset spin moment of inertia about the axle (gyroscopic terms of (A2), Eq. (10))" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="118.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset.yaw_inertia" valueReference="106" description="I_wz: wheelset yaw moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="967.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.wheelset.nominal_radius" valueReference="107" description="R0: nominal rolling radius in (A1), (A2)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="0.43"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_frame.mass" valueReference="108" description="m_t: bogie frame mass" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" start="3300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_frame.roll_inertia" valueReference="109" description="I_tx: frame roll moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="2673.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_frame.pitch_inertia" valueReference="110" description="I_ty: frame pitch moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="1807.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_frame.yaw_inertia" valueReference="111" description="I_tz: frame yaw moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="3300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.bogie_frame.cg_height_above_rail" valueReference="112" description="height of the frame's centre of gravity above the rail plane (lever arm of the cant acceleration in (A3))" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="0.494"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.car_body.mass" valueReference="113" description="m_c: car body mass" causality="parameter" variability="fixed">
+      <Real unit="kg" min="1.0" start="31374.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.car_body.roll_inertia" valueReference="114" description="I_cx: car body roll moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="120800.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.car_body.pitch_inertia" valueReference="115" description="I_cy: car body pitch moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="1555000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.car_body.yaw_inertia" valueReference="116" description="I_cz: car body yaw moment of inertia" causality="parameter" variability="fixed">
+      <Real unit="kg.m2" min="0.01" start="1467400.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.car_body.cg_height_above_rail" valueReference="117" description="h_c: height of the car body's centre of gravity above the rail plane (lever arm in (A8))" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="1.504"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.longitudinal_stiffness" valueReference="118" description="k_px: primary longitudinal stiffness per axle box" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="13700000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.frame_pitch_longitudinal_stiffness" valueReference="119" description="k_px1: primary longitudinal stiffness per axle box resisting frame pitch in (A7)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="13700000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.lateral_stiffness" valueReference="120" description="k_py: primary lateral stiffness per axle box" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="5490000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.vertical_stiffness" valueReference="121" description="k_pz: primary vertical stiffness per axle box" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="1176000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.vertical_damping" valueReference="122" description="c_pz: primary vertical damping per axle box" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0.0" start="19600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.half_width" valueReference="123" description="d_zx: half the lateral distance between the axle boxes" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.half_wheelbase" valueReference="124" description="l_t: half the wheelbase of a bogie" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="0.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.primary.distance_below_frame_cg" valueReference="125" description="h_tz: primary suspension below the frame's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.064"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.longitudinal_stiffness" valueReference="126" description="k_tx1: secondary longitudinal stiffness per air spring" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="1597000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.lateral_stiffness" valueReference="127" description="k_ty1: secondary lateral stiffness per air spring" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="1597000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.vertical_stiffness" valueReference="128" description="k_tz1: secondary vertical stiffness per air spring" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="990000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.vertical_damping" valueReference="129" description="c_tz: secondary vertical damping per air spring (not in the paper's equations; 0 reproduces them)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="0.0" start="10000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.half_width" valueReference="130" description="d_kh: half the lateral distance between the air springs" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="1.23"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.height_above_frame_cg" valueReference="131" description="h_tk: secondary suspension above the frame's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.39"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.distance_below_car_body_cg" valueReference="132" description="h_ck: secondary suspension below the car body's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.62"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.half_bogie_distance" valueReference="133" description="l_c: half the distance between the bogie centres" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="8.75"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.lateral_damper.series_stiffness" valueReference="134" description="k_ty2: stiffness in series with the lateral damper (A13)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="34300000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.lateral_damper.damping" valueReference="135" description="c_ty2: lateral damper coefficient (must be &gt; 0)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="1.0" start="118000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.lateral_damper.height_above_frame_cg" valueReference="136" description="h_th: lateral damper's frame end above the frame's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.281"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.lateral_damper.distance_below_car_body_cg" valueReference="137" description="h_ch: lateral damper's car-body end below the car body's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.201"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.yaw_damper.series_stiffness" valueReference="138" description="k_sx: stiffness in series with each yaw damper (A14)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" start="8820000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.yaw_damper.damping" valueReference="139" description="c_sx: yaw damper coefficient (must be &gt; 0)" causality="parameter" variability="fixed">
+      <Real unit="N.s/m" min="1.0" start="289000.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.yaw_damper.half_width" valueReference="140" description="d_sx: half the lateral distance between the yaw dampers" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="1.35"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.yaw_damper.height_above_frame_cg" valueReference="141" description="h_ts: yaw damper's frame end above the frame's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.39"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.secondary.yaw_damper.distance_below_car_body_cg" valueReference="142" description="h_cs: yaw damper's car-body end below the car body's centre of gravity" causality="parameter" variability="fixed">
+      <Real unit="m" start="0.62"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.track_gauge.half_contact_distance" valueReference="143" description="d0: half the lateral distance between the nominal contact points" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" start="0.7465"/>
     </ScalarVariable>
     <ScalarVariable name="wind.v" valueReference="2" description="U: crosswind speed perpendicular to the track, + = centrifugal = towards +y (the outer rail of a right-hand curve), held over each communication step" causality="input" variability="continuous">
       <Real unit="m/s" min="-100.0" max="100.0" start="0.0"/>
@@ -133,153 +262,6 @@
     </ScalarVariable>
     <ScalarVariable name="wheelset[1].psi_dot" valueReference="6" description="dψ_w1/dt: rate of the yaw angle of the front wheelset of the front bogie relative to the local track tangent" causality="output" variability="continuous">
       <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].y" valueReference="7" description="y_w2: lateral displacement of the rear wheelset of the front bogie from the track centre line, in the canted track plane (+ = left)" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].psi" valueReference="8" description="ψ_w2: yaw angle of the rear wheelset of the front bogie relative to the local track tangent (+ = nose to the left)" causality="output" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].y_dot" valueReference="9" description="dy_w2/dt: rate of the lateral displacement of the rear wheelset of the front bogie from the track centre line, in the canted track plane" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[2].psi_dot" valueReference="10" description="dψ_w2/dt: rate of the yaw angle of the rear wheelset of the front bogie relative to the local track tangent" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].y" valueReference="11" description="y_w3: lateral displacement of the front wheelset of the rear bogie from the track centre line, in the canted track plane (+ = left)" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].psi" valueReference="12" description="ψ_w3: yaw angle of the front wheelset of the rear bogie relative to the local track tangent (+ = nose to the left)" causality="output" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].y_dot" valueReference="13" description="dy_w3/dt: rate of the lateral displacement of the front wheelset of the rear bogie from the track centre line, in the canted track plane" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[3].psi_dot" valueReference="14" description="dψ_w3/dt: rate of the yaw angle of the front wheelset of the rear bogie relative to the local track tangent" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].y" valueReference="15" description="y_w4: lateral displacement of the rear wheelset of the rear bogie from the track centre line, in the canted track plane (+ = left)" causality="output" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].psi" valueReference="16" description="ψ_w4: yaw angle of the rear wheelset of the rear bogie relative to the local track tangent (+ = nose to the left)" causality="output" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].y_dot" valueReference="17" description="dy_w4/dt: rate of the lateral displacement of the rear wheelset of the rear bogie from the track centre line, in the canted track plane" causality="output" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="wheelset[4].psi_dot" valueReference="18" description="dψ_w4/dt: rate of the yaw angle of the rear wheelset of the rear bogie relative to the local track tangent" causality="output" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].y" valueReference="19" description="y_t1: lateral displacement of the front bogie frame from the track centre line (+ = left)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].z" valueReference="20" description="z_t1: vertical displacement of the front bogie frame from its static position (+ = up)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].phi" valueReference="21" description="φ_t1: roll angle of the front bogie frame relative to the track plane (+ = left side up)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].psi" valueReference="22" description="ψ_t1: yaw angle of the front bogie frame relative to the local track tangent (+ = nose to the left)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].beta" valueReference="23" description="β_t1: pitch angle of the front bogie frame (+ = nose down)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].y" valueReference="24" description="y_t2: lateral displacement of the rear bogie frame from the track centre line (+ = left)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].z" valueReference="25" description="z_t2: vertical displacement of the rear bogie frame from its static position (+ = up)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].phi" valueReference="26" description="φ_t2: roll angle of the rear bogie frame relative to the track plane (+ = left side up)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].psi" valueReference="27" description="ψ_t2: yaw angle of the rear bogie frame relative to the local track tangent (+ = nose to the left)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].beta" valueReference="28" description="β_t2: pitch angle of the rear bogie frame (+ = nose down)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.y" valueReference="29" description="y_c: lateral displacement of the car body from the track centre line (+ = left)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.z" valueReference="30" description="z_c: vertical displacement of the car body from its static position (+ = up)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.phi" valueReference="31" description="φ_c: roll angle of the car body relative to the track plane (+ = left side up)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.psi" valueReference="32" description="ψ_c: yaw angle of the car body relative to the local track tangent (+ = nose to the left)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.beta" valueReference="33" description="β_c: pitch angle of the car body (+ = nose down)" causality="local" variability="continuous">
-      <Real unit="rad"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].y_dot" valueReference="34" description="dy_t1/dt: rate of the lateral displacement of the front bogie frame from the track centre line" causality="local" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].z_dot" valueReference="35" description="dz_t1/dt: rate of the vertical displacement of the front bogie frame from its static position" causality="local" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].phi_dot" valueReference="36" description="dφ_t1/dt: rate of the roll angle of the front bogie frame relative to the track plane" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].psi_dot" valueReference="37" description="dψ_t1/dt: rate of the yaw angle of the front bogie frame relative to the local track tangent" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[1].beta_dot" valueReference="38" description="dβ_t1/dt: rate of the pitch angle of the front bogie frame" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].y_dot" valueReference="39" description="dy_t2/dt: rate of the lateral displacement of the rear bogie frame from the track centre line" causality="local" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].z_dot" valueReference="40" description="dz_t2/dt: rate of the vertical displacement of the rear bogie frame from its static position" causality="local" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].phi_dot" valueReference="41" description="dφ_t2/dt: rate of the roll angle of the rear bogie frame relative to the track plane" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].psi_dot" valueReference="42" description="dψ_t2/dt: rate of the yaw angle of the rear bogie frame relative to the local track tangent" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="frame[2].beta_dot" valueReference="43" description="dβ_t2/dt: rate of the pitch angle of the rear bogie frame" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.y_dot" valueReference="44" description="dy_c/dt: rate of the lateral displacement of the car body from the track centre line" causality="local" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.z_dot" valueReference="45" description="dz_c/dt: rate of the vertical displacement of the car body from its static position" causality="local" variability="continuous">
-      <Real unit="m/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.phi_dot" valueReference="46" description="dφ_c/dt: rate of the roll angle of the car body relative to the track plane" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.psi_dot" valueReference="47" description="dψ_c/dt: rate of the yaw angle of the car body relative to the local track tangent" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.beta_dot" valueReference="48" description="dβ_c/dt: rate of the pitch angle of the car body" causality="local" variability="continuous">
-      <Real unit="rad/s"/>
-    </ScalarVariable>
-    <ScalarVariable name="lateral_damper[1].y_h" valueReference="49" description="y_h1: lateral displacement of the massless point between the series spring and the secondary lateral damper of the front bogie, in the car body's track frame (+ = left)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="lateral_damper[2].y_h" valueReference="50" description="y_h2: the same point of the rear bogie's lateral damper" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="yaw_damper[1].left.y_s" valueReference="51" description="y_sL1: longitudinal displacement of the massless point between the series spring and the left yaw damper of the front bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="yaw_damper[1].right.y_s" valueReference="52" description="y_sR1: longitudinal displacement of the massless point between the series spring and the right yaw damper of the front bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="yaw_damper[2].left.y_s" valueReference="53" description="y_sL2: longitudinal displacement of the massless point between the series spring and the left yaw damper of the rear bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="yaw_damper[2].right.y_s" valueReference="54" description="y_sR2: longitudinal displacement of the massless point between the series spring and the right yaw damper of the rear bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <ScalarVariable name="carbody.s" valueReference="55" description="s: distance travelled, the arc length of the car-body centre along the track (not one of the paper's 52 states; its rate is the speed)" causality="local" variability="continuous">
-      <Real unit="m"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset[1].left.normal_force" valueReference="56" description="N: normal force of the wheel-rail contact; left wheel of wheelset 1" causality="local" variability="continuous">
       <Real unit="N"/>
@@ -311,6 +293,18 @@
     <ScalarVariable name="wheelset[1].right.unloading" valueReference="65" description="(P0 - P)/P0: wheel unloading against the static wheel load P0; 1 = fully unloaded; right wheel of wheelset 1" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="wheelset[2].y" valueReference="7" description="y_w2: lateral displacement of the rear wheelset of the front bogie from the track centre line, in the canted track plane (+ = left)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].psi" valueReference="8" description="ψ_w2: yaw angle of the rear wheelset of the front bogie relative to the local track tangent (+ = nose to the left)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].y_dot" valueReference="9" description="dy_w2/dt: rate of the lateral displacement of the rear wheelset of the front bogie from the track centre line, in the canted track plane" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[2].psi_dot" valueReference="10" description="dψ_w2/dt: rate of the yaw angle of the rear wheelset of the front bogie relative to the local track tangent" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <ScalarVariable name="wheelset[2].left.normal_force" valueReference="66" description="N: normal force of the wheel-rail contact; left wheel of wheelset 2" causality="local" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
@@ -340,6 +334,18 @@
     </ScalarVariable>
     <ScalarVariable name="wheelset[2].right.unloading" valueReference="75" description="(P0 - P)/P0: wheel unloading against the static wheel load P0; 1 = fully unloaded; right wheel of wheelset 2" causality="local" variability="continuous">
       <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].y" valueReference="11" description="y_w3: lateral displacement of the front wheelset of the rear bogie from the track centre line, in the canted track plane (+ = left)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].psi" valueReference="12" description="ψ_w3: yaw angle of the front wheelset of the rear bogie relative to the local track tangent (+ = nose to the left)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].y_dot" valueReference="13" description="dy_w3/dt: rate of the lateral displacement of the front wheelset of the rear bogie from the track centre line, in the canted track plane" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[3].psi_dot" valueReference="14" description="dψ_w3/dt: rate of the yaw angle of the front wheelset of the rear bogie relative to the local track tangent" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset[3].left.normal_force" valueReference="76" description="N: normal force of the wheel-rail contact; left wheel of wheelset 3" causality="local" variability="continuous">
       <Real unit="N"/>
@@ -371,6 +377,18 @@
     <ScalarVariable name="wheelset[3].right.unloading" valueReference="85" description="(P0 - P)/P0: wheel unloading against the static wheel load P0; 1 = fully unloaded; right wheel of wheelset 3" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="wheelset[4].y" valueReference="15" description="y_w4: lateral displacement of the rear wheelset of the rear bogie from the track centre line, in the canted track plane (+ = left)" causality="output" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].psi" valueReference="16" description="ψ_w4: yaw angle of the rear wheelset of the rear bogie relative to the local track tangent (+ = nose to the left)" causality="output" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].y_dot" valueReference="17" description="dy_w4/dt: rate of the lateral displacement of the rear wheelset of the rear bogie from the track centre line, in the canted track plane" causality="output" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset[4].psi_dot" valueReference="18" description="dψ_w4/dt: rate of the yaw angle of the rear wheelset of the rear bogie relative to the local track tangent" causality="output" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
     <ScalarVariable name="wheelset[4].left.normal_force" valueReference="86" description="N: normal force of the wheel-rail contact; left wheel of wheelset 4" causality="local" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
@@ -401,6 +419,117 @@
     <ScalarVariable name="wheelset[4].right.unloading" valueReference="95" description="(P0 - P)/P0: wheel unloading against the static wheel load P0; 1 = fully unloaded; right wheel of wheelset 4" causality="local" variability="continuous">
       <Real unit="1"/>
     </ScalarVariable>
+    <ScalarVariable name="frame[1].y" valueReference="19" description="y_t1: lateral displacement of the front bogie frame from the track centre line (+ = left)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].z" valueReference="20" description="z_t1: vertical displacement of the front bogie frame from its static position (+ = up)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].phi" valueReference="21" description="φ_t1: roll angle of the front bogie frame relative to the track plane (+ = left side up)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].psi" valueReference="22" description="ψ_t1: yaw angle of the front bogie frame relative to the local track tangent (+ = nose to the left)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].beta" valueReference="23" description="β_t1: pitch angle of the front bogie frame (+ = nose down)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].y_dot" valueReference="34" description="dy_t1/dt: rate of the lateral displacement of the front bogie frame from the track centre line" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].z_dot" valueReference="35" description="dz_t1/dt: rate of the vertical displacement of the front bogie frame from its static position" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].phi_dot" valueReference="36" description="dφ_t1/dt: rate of the roll angle of the front bogie frame relative to the track plane" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].psi_dot" valueReference="37" description="dψ_t1/dt: rate of the yaw angle of the front bogie frame relative to the local track tangent" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[1].beta_dot" valueReference="38" description="dβ_t1/dt: rate of the pitch angle of the front bogie frame" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].y" valueReference="24" description="y_t2: lateral displacement of the rear bogie frame from the track centre line (+ = left)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].z" valueReference="25" description="z_t2: vertical displacement of the rear bogie frame from its static position (+ = up)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].phi" valueReference="26" description="φ_t2: roll angle of the rear bogie frame relative to the track plane (+ = left side up)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].psi" valueReference="27" description="ψ_t2: yaw angle of the rear bogie frame relative to the local track tangent (+ = nose to the left)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].beta" valueReference="28" description="β_t2: pitch angle of the rear bogie frame (+ = nose down)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].y_dot" valueReference="39" description="dy_t2/dt: rate of the lateral displacement of the rear bogie frame from the track centre line" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].z_dot" valueReference="40" description="dz_t2/dt: rate of the vertical displacement of the rear bogie frame from its static position" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].phi_dot" valueReference="41" description="dφ_t2/dt: rate of the roll angle of the rear bogie frame relative to the track plane" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].psi_dot" valueReference="42" description="dψ_t2/dt: rate of the yaw angle of the rear bogie frame relative to the local track tangent" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="frame[2].beta_dot" valueReference="43" description="dβ_t2/dt: rate of the pitch angle of the rear bogie frame" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.y" valueReference="29" description="y_c: lateral displacement of the car body from the track centre line (+ = left)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.z" valueReference="30" description="z_c: vertical displacement of the car body from its static position (+ = up)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.phi" valueReference="31" description="φ_c: roll angle of the car body relative to the track plane (+ = left side up)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.psi" valueReference="32" description="ψ_c: yaw angle of the car body relative to the local track tangent (+ = nose to the left)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.beta" valueReference="33" description="β_c: pitch angle of the car body (+ = nose down)" causality="local" variability="continuous">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.y_dot" valueReference="44" description="dy_c/dt: rate of the lateral displacement of the car body from the track centre line" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.z_dot" valueReference="45" description="dz_c/dt: rate of the vertical displacement of the car body from its static position" causality="local" variability="continuous">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.phi_dot" valueReference="46" description="dφ_c/dt: rate of the roll angle of the car body relative to the track plane" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.psi_dot" valueReference="47" description="dψ_c/dt: rate of the yaw angle of the car body relative to the local track tangent" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.beta_dot" valueReference="48" description="dβ_c/dt: rate of the pitch angle of the car body" causality="local" variability="continuous">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="carbody.s" valueReference="55" description="s: distance travelled, the arc length of the car-body centre along the track (not one of the paper's 52 states; its rate is the speed)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lateral_damper[1].y_h" valueReference="49" description="y_h1: lateral displacement of the massless point between the series spring and the secondary lateral damper of the front bogie, in the car body's track frame (+ = left)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="lateral_damper[2].y_h" valueReference="50" description="y_h2: the same point of the rear bogie's lateral damper" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_damper[1].left.y_s" valueReference="51" description="y_sL1: longitudinal displacement of the massless point between the series spring and the left yaw damper of the front bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_damper[1].right.y_s" valueReference="52" description="y_sR1: longitudinal displacement of the massless point between the series spring and the right yaw damper of the front bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_damper[2].left.y_s" valueReference="53" description="y_sL2: longitudinal displacement of the massless point between the series spring and the left yaw damper of the rear bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="yaw_damper[2].right.y_s" valueReference="54" description="y_sR2: longitudinal displacement of the massless point between the series spring and the right yaw damper of the rear bogie, in the car body's track frame (+ = forward)" causality="local" variability="continuous">
+      <Real unit="m"/>
+    </ScalarVariable>
     <ScalarVariable name="aero.side_force" valueReference="96" description="F_y_wind: aerodynamic side force on the car body along +y (A8)" causality="local" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
@@ -416,149 +545,68 @@
     <ScalarVariable name="aero.yaw_moment" valueReference="100" description="M_z_wind: aerodynamic yaw moment about +z, + = nose to the left (A11)" causality="local" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.axle_load" valueReference="101" description="W: static axle load (Appendix B); informative, the static loads follow from the masses" causality="parameter" variability="fixed">
-      <Real unit="N" min="0.0" start="110000.0"/>
+    <ScalarVariable name="aero.coefficients.lift" valueReference="169" description="C_L: lift coefficient, + = upwards (aero.case custom)" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.gravity" valueReference="102" description="g: acceleration of gravity (standard gravity)" causality="parameter" variability="fixed">
-      <Real unit="m/s2" min="0.0" start="9.80665"/>
+    <ScalarVariable name="aero.coefficients.side" valueReference="170" description="C_C: side force coefficient, + = towards +y (aero.case custom)" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelset.mass" valueReference="103" description="m_w: wheelset mass (Appendix B)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="1780.0"/>
+    <ScalarVariable name="aero.coefficients.roll" valueReference="171" description="C_Mx: roll moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelset.roll_inertia" valueReference="104" description="I_wx: wheelset roll moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="967.0"/>
+    <ScalarVariable name="aero.coefficients.pitch" valueReference="172" description="C_My: pitch moment coefficient (aero.case custom)" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelset.spin_inertia" valueReference="105" description="I_wy: wheelset spin moment of inertia about the axle (gyroscopic terms of (A2), Eq. (10))" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="118.0"/>
+    <ScalarVariable name="aero.coefficients.yaw" valueReference="173" description="C_Mz: yaw moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
+      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelset.yaw_inertia" valueReference="106" description="I_wz: wheelset yaw moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="967.0"/>
+    <ScalarVariable name="aero.air_density" valueReference="174" description="rho: air density (Eq. (11))" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="0.1" max="2.0" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.wheelset.nominal_radius" valueReference="107" description="R0: nominal rolling radius in (A1), (A2)" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.43"/>
+    <ScalarVariable name="aero.reference_area" valueReference="175" description="A: reference area of the coefficients (Eq. (11))" causality="parameter" variability="fixed">
+      <Real unit="m2" min="0.01" max="100.0" start="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.bogie_frame.mass" valueReference="108" description="m_t: bogie frame mass" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="3300.0"/>
+    <ScalarVariable name="aero.reference_length" valueReference="176" description="L: reference length of the moment coefficients (Eq. (11))" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.01" max="100.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.bogie_frame.roll_inertia" valueReference="109" description="I_tx: frame roll moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="2673.0"/>
+    <ScalarVariable name="aero.case" valueReference="187" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11))" causality="parameter" variability="fixed">
+      <Enumeration declaredType="AeroCase" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.bogie_frame.pitch_inertia" valueReference="110" description="I_ty: frame pitch moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="1807.0"/>
+    <ScalarVariable name="aero.moment_signs" valueReference="188" description="sign convention of the roll and yaw moment coefficients" causality="parameter" variability="fixed">
+      <Enumeration declaredType="MomentSigns" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.bogie_frame.yaw_inertia" valueReference="111" description="I_tz: frame yaw moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="3300.0"/>
+    <ScalarVariable name="aero.case_number" valueReference="199" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11)) as the Integer item value of AeroCase (aero.case); the same parameter as aero.case: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+      <Integer min="1" max="9" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="vehicle.bogie_frame.cg_height_above_rail" valueReference="112" description="height of the frame's centre of gravity above the rail plane (lever arm of the cant acceleration in (A3))" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.494"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.car_body.mass" valueReference="113" description="m_c: car body mass" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="31374.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.car_body.roll_inertia" valueReference="114" description="I_cx: car body roll moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="120800.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.car_body.pitch_inertia" valueReference="115" description="I_cy: car body pitch moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="1555000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.car_body.yaw_inertia" valueReference="116" description="I_cz: car body yaw moment of inertia" causality="parameter" variability="fixed">
-      <Real unit="kg.m2" min="0.0" start="1467400.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.car_body.cg_height_above_rail" valueReference="117" description="h_c: height of the car body's centre of gravity above the rail plane (lever arm in (A8))" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="1.504"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.longitudinal_stiffness" valueReference="118" description="k_px: primary longitudinal stiffness per axle box" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="13700000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.frame_pitch_longitudinal_stiffness" valueReference="119" description="k_px1: primary longitudinal stiffness per axle box resisting frame pitch in (A7)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="13700000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.lateral_stiffness" valueReference="120" description="k_py: primary lateral stiffness per axle box" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="5490000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.vertical_stiffness" valueReference="121" description="k_pz: primary vertical stiffness per axle box" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="1176000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.vertical_damping" valueReference="122" description="c_pz: primary vertical damping per axle box" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="19600.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.half_width" valueReference="123" description="d_zx: half the lateral distance between the axle boxes" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="1.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.half_wheelbase" valueReference="124" description="l_t: half the wheelbase of a bogie" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.primary.distance_below_frame_cg" valueReference="125" description="h_tz: primary suspension below the frame's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.064"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.longitudinal_stiffness" valueReference="126" description="k_tx1: secondary longitudinal stiffness per air spring" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="1597000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.lateral_stiffness" valueReference="127" description="k_ty1: secondary lateral stiffness per air spring" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="1597000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.vertical_stiffness" valueReference="128" description="k_tz1: secondary vertical stiffness per air spring" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="990000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.vertical_damping" valueReference="129" description="c_tz: secondary vertical damping per air spring (not in the paper's equations; 0 reproduces them)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="10000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.half_width" valueReference="130" description="d_kh: half the lateral distance between the air springs" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="1.23"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.height_above_frame_cg" valueReference="131" description="h_tk: secondary suspension above the frame's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.39"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.distance_below_car_body_cg" valueReference="132" description="h_ck: secondary suspension below the car body's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.62"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.half_bogie_distance" valueReference="133" description="l_c: half the distance between the bogie centres" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="8.75"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.lateral_damper.series_stiffness" valueReference="134" description="k_ty2: stiffness in series with the lateral damper (A13)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="34300000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.lateral_damper.damping" valueReference="135" description="c_ty2: lateral damper coefficient (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="118000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.lateral_damper.height_above_frame_cg" valueReference="136" description="h_th: lateral damper's frame end above the frame's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.281"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.lateral_damper.distance_below_car_body_cg" valueReference="137" description="h_ch: lateral damper's car-body end below the car body's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.201"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.yaw_damper.series_stiffness" valueReference="138" description="k_sx: stiffness in series with each yaw damper (A14)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="8820000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.yaw_damper.damping" valueReference="139" description="c_sx: yaw damper coefficient (must be &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="289000.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.yaw_damper.half_width" valueReference="140" description="d_sx: half the lateral distance between the yaw dampers" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="1.35"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.yaw_damper.height_above_frame_cg" valueReference="141" description="h_ts: yaw damper's frame end above the frame's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.39"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.secondary.yaw_damper.distance_below_car_body_cg" valueReference="142" description="h_cs: yaw damper's car-body end below the car body's centre of gravity" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.62"/>
-    </ScalarVariable>
-    <ScalarVariable name="vehicle.track_gauge.half_contact_distance" valueReference="143" description="d0: half the lateral distance between the nominal contact points" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.7465"/>
+    <ScalarVariable name="aero.moment_signs_number" valueReference="200" description="sign convention of the roll and yaw moment coefficients as the Integer item value of MomentSigns (aero.moment_signs); the same parameter as aero.moment_signs: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="contact.material.young_modulus" valueReference="144" description="E: Young's modulus of wheel and rail" causality="parameter" variability="fixed">
-      <Real unit="Pa" min="0.0" start="210000000000.0"/>
+      <Real unit="Pa" min="1000000000.0" start="210000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="contact.material.poisson_ratio" valueReference="145" description="nu: Poisson's ratio of wheel and rail (below 0.5)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="0.5" start="0.3"/>
+      <Real unit="1" min="0.0" max="0.4999" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="contact.material.shear_modulus" valueReference="146" description="G: shear modulus of wheel and rail (Eq. (4))" causality="parameter" variability="fixed">
-      <Real unit="Pa" min="0.0" start="80769230769.23077"/>
+      <Real unit="Pa" min="1000000000.0" start="80769230769.23077"/>
     </ScalarVariable>
     <ScalarVariable name="contact.friction_coefficient" valueReference="147" description="f: wheel-rail friction coefficient (Eq. (7)), in (0, 1]" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="1.0" start="0.3"/>
+      <Real unit="1" min="0.01" max="1.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="profiles.rail_file_inclination" valueReference="148" description="inclination (slope) that rail profile files already have; builtin rails know their own" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.2" max="0.2" start="0.025"/>
+    </ScalarVariable>
+    <ScalarVariable name="profiles.wheel_left" valueReference="192" description="left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (S1002, R-UIC519-A/B/H/I)" causality="parameter" variability="fixed">
+      <String start="profiles/MBench_S1002_v3.prw"/>
+    </ScalarVariable>
+    <ScalarVariable name="profiles.wheel_right" valueReference="193" description="right wheel profile (as profiles.wheel_left)" causality="parameter" variability="fixed">
+      <String start="profiles/MBench_S1002_v3.prw"/>
+    </ScalarVariable>
+    <ScalarVariable name="profiles.rail_left" valueReference="194" description="left rail profile: a file relative to the resources directory (or absolute), or a builtin name (UIC60, S-UIC519-A)" causality="parameter" variability="fixed">
+      <String start="profiles/MBench_UIC60_v3.prr"/>
+    </ScalarVariable>
+    <ScalarVariable name="profiles.rail_right" valueReference="195" description="right rail profile (as profiles.rail_left)" causality="parameter" variability="fixed">
+      <String start="profiles/MBench_UIC60_v3.prr"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.track_gauge" valueReference="149" description="track gauge between the gauge faces" causality="parameter" variability="fixed">
       <Real unit="m" min="0.5" max="2.0" start="1.435"/>
@@ -582,7 +630,7 @@
       <Real unit="1" min="-0.2" max="0.2" start="0.025"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.contact_model.axle_load" valueReference="156" description="W: reference axle load of the quasi-elastic contact table, (0, 1e6] N" causality="parameter" variability="fixed">
-      <Real unit="N" min="0.0" max="1000000.0" start="110000.0"/>
+      <Real unit="N" min="1.0" max="1000000.0" start="110000.0"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.contact_model.left_load_share" valueReference="157" description="s: share of the reference load on the left wheel (quasi-elastic contact)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.1" max="0.9" start="0.5"/>
@@ -591,7 +639,13 @@
       <Real unit="Pa" min="1000000000.0" max="1000000000000.0" start="210000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.contact_model.poisson_ratio" valueReference="159" description="nu: Poisson's ratio of the quasi-elastic contact table (below 0.5)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" max="0.5" start="0.3"/>
+      <Real unit="1" min="0.0" max="0.4999" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset_geometry.contact_model.kind" valueReference="184" description="contact model of the tabulated contact functions" causality="parameter" variability="fixed">
+      <Enumeration declaredType="ContactModelKind" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="wheelset_geometry.contact_model.kind_number" valueReference="196" description="contact model of the tabulated contact functions as the Integer item value of ContactModelKind (wheelset_geometry.contact_model.kind); the same parameter as wheelset_geometry.contact_model.kind: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="contact_table.half_width" valueReference="160" description="largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="0.012"/>
@@ -620,29 +674,20 @@
     <ScalarVariable name="track.exit_transition" valueReference="168" description="length of the exit transition (kind transition, track.curve_continues false)" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.lift" valueReference="169" description="C_L: lift coefficient, + = upwards (aero.case custom)" causality="parameter" variability="fixed">
-      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="track.kind" valueReference="185" description="kind of track" causality="parameter" variability="fixed">
+      <Enumeration declaredType="TrackKind" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.side" valueReference="170" description="C_C: side force coefficient, + = towards +y (aero.case custom)" causality="parameter" variability="fixed">
-      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="track.transition_shape" valueReference="186" description="ramp shape of the transitions (kind transition)" causality="parameter" variability="fixed">
+      <Enumeration declaredType="TransitionShape" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.roll" valueReference="171" description="C_Mx: roll moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
-      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="track.curve_continues" valueReference="190" description="the circular curve never ends (kind transition); false: curve_length, then the exit transition, then straight track" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.pitch" valueReference="172" description="C_My: pitch moment coefficient (aero.case custom)" causality="parameter" variability="fixed">
-      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
+    <ScalarVariable name="track.kind_number" valueReference="197" description="kind of track as the Integer item value of TrackKind (track.kind); the same parameter as track.kind: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+      <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.yaw" valueReference="173" description="C_Mz: yaw moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
-      <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="aero.air_density" valueReference="174" description="rho: air density (Eq. (11))" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" min="0.1" max="2.0" start="1.225"/>
-    </ScalarVariable>
-    <ScalarVariable name="aero.reference_area" valueReference="175" description="A: reference area of the coefficients (Eq. (11))" causality="parameter" variability="fixed">
-      <Real unit="m2" min="0.0" max="100.0" start="10.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="aero.reference_length" valueReference="176" description="L: reference length of the moment coefficients (Eq. (11))" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" max="100.0" start="3.0"/>
+    <ScalarVariable name="track.transition_shape_number" valueReference="198" description="ramp shape of the transitions (kind transition) as the Integer item value of TransitionShape (track.transition_shape); the same parameter as track.transition_shape: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+      <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.step" valueReference="177" description="step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" max="0.1" start="0.001"/>
@@ -650,8 +695,8 @@
     <ScalarVariable name="integrator.relative_tolerance" valueReference="178" description="relative tolerance per state of the adaptive method" causality="parameter" variability="tunable">
       <Real unit="1" min="0.0" start="1e-6"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator.absolute_tolerance" valueReference="179" description="absolute tolerance per state of the adaptive method, in the state's SI unit" causality="parameter" variability="tunable">
-      <Real min="0.0" start="1e-9"/>
+    <ScalarVariable name="integrator.absolute_tolerance" valueReference="179" description="absolute tolerance per state of the adaptive method, a number applied in each state's SI unit (m, rad, m/s, rad/s): unit 1 because one value serves states of four units" causality="parameter" variability="tunable">
+      <Real unit="1" min="0.0" start="1e-9"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.max_step" valueReference="180" description="largest step of the adaptive method" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" start="0.01"/>
@@ -659,85 +704,58 @@
     <ScalarVariable name="integrator.min_step" valueReference="181" description="smallest step of the adaptive method before a step is discarded" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" start="1e-9"/>
     </ScalarVariable>
+    <ScalarVariable name="integrator.method" valueReference="189" description="time integration method inside each communication step" causality="parameter" variability="tunable">
+      <Enumeration declaredType="IntegratorMethod" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="integrator.method_number" valueReference="201" description="time integration method inside each communication step as the Integer item value of IntegratorMethod (integrator.method); the same parameter as integrator.method: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="tunable">
+      <Integer min="1" max="2" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="disturbance.wheelset_lateral_displacement" valueReference="182" description="lateral displacement added to every wheelset at the start" causality="parameter" variability="fixed">
       <Real unit="m" min="-0.01" max="0.01" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance.wheelset_lateral_velocity" valueReference="183" description="lateral velocity added to every wheelset at the start" causality="parameter" variability="fixed">
       <Real unit="m/s" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset_geometry.contact_model.kind" valueReference="184" description="contact model of the tabulated contact functions" causality="parameter" variability="fixed">
-      <Enumeration declaredType="ContactModelKind" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="track.kind" valueReference="185" description="kind of track" causality="parameter" variability="fixed">
-      <Enumeration declaredType="TrackKind" start="2"/>
-    </ScalarVariable>
-    <ScalarVariable name="track.transition_shape" valueReference="186" description="ramp shape of the transitions (kind transition)" causality="parameter" variability="fixed">
-      <Enumeration declaredType="TransitionShape" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="aero.case" valueReference="187" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11))" causality="parameter" variability="fixed">
-      <Enumeration declaredType="AeroCase" start="8"/>
-    </ScalarVariable>
-    <ScalarVariable name="aero.moment_signs" valueReference="188" description="sign convention of the roll and yaw moment coefficients" causality="parameter" variability="fixed">
-      <Enumeration declaredType="MomentSigns" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="integrator.method" valueReference="189" description="time integration method inside each communication step" causality="parameter" variability="tunable">
-      <Enumeration declaredType="IntegratorMethod" start="1"/>
-    </ScalarVariable>
-    <ScalarVariable name="track.curve_continues" valueReference="190" description="the circular curve never ends (kind transition); false: curve_length, then the exit transition, then straight track" causality="parameter" variability="fixed">
-      <Boolean start="true"/>
-    </ScalarVariable>
     <ScalarVariable name="start_from_quasi_static" valueReference="191" description="start from the quasi-static curving state at the initial vehicle.v and wind.v (Newton's method); false: from the centred state. The disturbance is added in both cases" causality="parameter" variability="fixed">
       <Boolean start="true"/>
-    </ScalarVariable>
-    <ScalarVariable name="profiles.wheel_left" valueReference="192" description="left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (S1002, R-UIC519-A/B/H/I)" causality="parameter" variability="fixed">
-      <String start="profiles/MBench_S1002_v3.prw"/>
-    </ScalarVariable>
-    <ScalarVariable name="profiles.wheel_right" valueReference="193" description="right wheel profile (as profiles.wheel_left)" causality="parameter" variability="fixed">
-      <String start="profiles/MBench_S1002_v3.prw"/>
-    </ScalarVariable>
-    <ScalarVariable name="profiles.rail_left" valueReference="194" description="left rail profile: a file relative to the resources directory (or absolute), or a builtin name (UIC60, S-UIC519-A)" causality="parameter" variability="fixed">
-      <String start="profiles/MBench_UIC60_v3.prr"/>
-    </ScalarVariable>
-    <ScalarVariable name="profiles.rail_right" valueReference="195" description="right rail profile (as profiles.rail_left)" causality="parameter" variability="fixed">
-      <String start="profiles/MBench_UIC60_v3.prr"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies=""/>
-      <Unknown index="17" dependencies=""/>
-      <Unknown index="18" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

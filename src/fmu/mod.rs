@@ -22,7 +22,12 @@
 //!   parameters that shape it are unchanged), then the initial state: the quasi-static curving
 //!   state at the initial `vehicle.v` and `wind.v` (Newton's method,
 //!   [`quasi_static_state`]) at distance 0, or the centred state, plus the disturbance.
-//!   The master's tolerance from fmi2SetupExperiment is not used: `integrator.*` decides.
+//!   A relative tolerance the master defines in fmi2SetupExperiment (toleranceDefined) becomes
+//!   `integrator.relative_tolerance`, the relative tolerance of Dormand–Prince (fmi2GetReal
+//!   then shows it); outside that parameter's declared range it is an initialization error.
+//!   RK4 (`integrator.method = rk4`, the default) has no tolerance and ignores it. Without a
+//!   master tolerance the parameter decides; after initialization the tunable parameter may
+//!   change it again. `<DefaultExperiment tolerance>` is the parameter's start value.
 //! - **Tunable parameters** are the integrator's (`integrator.*`, [`parameters::is_tunable`]): set
 //!   between communication steps, they apply from the next fmi2DoStep on, continuing from the
 //!   current state; invalid settings are refused and the previous ones kept. All other
@@ -104,8 +109,10 @@ pub fn variables_document() -> Result<String, String> {
     Ok(format!(
         "# Variables of the RailVehicle FMU\n\n\
          Generated from the variable table in `src/fmu/` by `cargo run --release -p fmu-build -- \
-         --update-model-description` (a test fails when this file is stale). Value references \
-         are assigned in table order; units are SI, with the display units of \
+         --update-model-description` (a test fails when this file is stale). Rows are grouped \
+         by their structured names (every `wheelset[i].…`, `frame[i].…`, `vehicle.…` one \
+         consecutive run, FMI 2.0.4 §2.2.9), so the value references are not in row order; \
+         units are SI, with the display units of \
          `modelDescription.xml` (km/h, mm, mrad, deg, kN). Enumeration start values are item \
          values: see `<TypeDefinitions>` in `modelDescription/modelDescription.xml`.\n\n{table}"
     ))
@@ -271,6 +278,28 @@ impl VehicleFmu {
         Ok(report)
     }
 
+    /// The relative tolerance of fmi2SetupExperiment (toleranceDefined) becomes the relative
+    /// tolerance of the adaptive method, [`MASTER_TOLERANCE_PARAMETER`], if it lies in that
+    /// parameter's declared range; RK4 does not use it.
+    fn use_master_tolerance(&mut self, tolerance: f64) -> Result<(), ModelError> {
+        let entry = REAL_PARAMETERS
+            .iter()
+            .find(|entry| entry.name == MASTER_TOLERANCE_PARAMETER)
+            .ok_or_else(|| ModelError::new("the FMU has no relative tolerance parameter"))?;
+        let inside = tolerance.is_finite()
+            && entry.min.is_none_or(|min| tolerance >= min)
+            && entry.max.is_none_or(|max| tolerance <= max);
+        if !inside {
+            return Err(ModelError::new(format!(
+                "the tolerance {tolerance} of fmi2SetupExperiment cannot be the relative tolerance \
+                 of the adaptive method: {MASTER_TOLERANCE_PARAMETER} allows {}",
+                range_text(entry.min, entry.max)
+            )));
+        }
+        (entry.set)(&mut self.parameters, tolerance);
+        Ok(())
+    }
+
     fn run(&self) -> Result<&Run, ModelError> {
         self.run.as_ref().ok_or_else(|| {
             ModelError::new("the FMU is not initialized: its states are computed at initialization")
@@ -342,6 +371,19 @@ impl VehicleFmu {
     }
 }
 
+/// The parameter that the tolerance of fmi2SetupExperiment sets when the master defines one.
+pub const MASTER_TOLERANCE_PARAMETER: &str = "integrator.relative_tolerance";
+
+/// A declared range in words, e.g. `values from 1e-12 to 0.1`.
+fn range_text(min: Option<f64>, max: Option<f64>) -> String {
+    match (min, max) {
+        (Some(min), Some(max)) => format!("values from {min} to {max}"),
+        (Some(min), None) => format!("values from {min} up"),
+        (None, Some(max)) => format!("values up to {max}"),
+        (None, None) => "any finite value".to_string(),
+    }
+}
+
 fn finite(name: &str, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() {
         Ok(value)
@@ -400,6 +442,7 @@ impl CoSimModel for VehicleFmu {
          the wheelsets' lateral displacements and yaw angles";
     const AUTHOR: &'static str = "railhunt contributors";
     const VERSION: &'static str = env!("CARGO_PKG_VERSION");
+    const COPYRIGHT: &'static str = "Copyright (c) 2026 The railhunt authors";
     const LICENSE: &'static str = "MIT (profiles: Apache-2.0, see resources/profiles)";
 
     fn variables() -> Vec<Variable> {
@@ -425,7 +468,11 @@ impl CoSimModel for VehicleFmu {
         DefaultExperiment {
             start_time: Some(0.0),
             stop_time: Some(2.0),
-            tolerance: None,
+            tolerance: Some(
+                parameters::IntegratorParameters::default()
+                    .tolerances
+                    .relative,
+            ),
             step_size: Some(1e-3),
         }
     }
@@ -513,18 +560,20 @@ impl CoSimModel for VehicleFmu {
 
     fn get_integer(&self, value_reference: u32) -> Result<i32, ModelError> {
         match variables::slot(value_reference) {
-            Some(Slot::Enumeration(k)) => Ok((ENUMERATION_PARAMETERS[k].get)(&self.parameters)),
-            _ => Err(not_of_type(value_reference, "Enumeration")),
+            Some(Slot::Enumeration(k) | Slot::EnumerationNumber(k)) => {
+                Ok((ENUMERATION_PARAMETERS[k].get)(&self.parameters))
+            }
+            _ => Err(not_of_type(value_reference, "Integer or Enumeration")),
         }
     }
 
     fn set_integer(&mut self, value_reference: u32, value: i32) -> Result<(), ModelError> {
         match variables::slot(value_reference) {
-            Some(Slot::Enumeration(k)) => {
+            Some(Slot::Enumeration(k) | Slot::EnumerationNumber(k)) => {
                 let entry = &ENUMERATION_PARAMETERS[k];
                 self.set_parameter(entry.name, |parameters| (entry.set)(parameters, value))
             }
-            _ => Err(not_of_type(value_reference, "Enumeration")),
+            _ => Err(not_of_type(value_reference, "Integer or Enumeration")),
         }
     }
 
@@ -567,6 +616,9 @@ impl CoSimModel for VehicleFmu {
         experiment: &Experiment,
         log: &mut ModelLog<'_>,
     ) -> Result<(), ModelError> {
+        if let Some(tolerance) = experiment.tolerance {
+            self.use_master_tolerance(tolerance)?;
+        }
         let report = self.start(experiment.start_time)?;
         log.info(LOG_INITIALIZATION, report);
         Ok(())

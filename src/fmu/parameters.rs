@@ -691,12 +691,44 @@ macro_rules! real {
 const NON_NEGATIVE: Option<f64> = Some(0.0);
 const ANY: Option<f64> = None;
 
+// Strictly positive quantities. FMI's `min` is inclusive (FMI 2.0.4 §2.2.7), so `min="0"`
+// would declare a value the model refuses (a zero mass or inertia makes the mass matrix
+// singular, a zero stiffness leaves a body unrestrained, a zero series damping divides the
+// series-point equation by zero, a zero length or load degenerates the geometry or the
+// contact). The declared minimum is a small positive floor, orders of magnitude below any
+// railway vehicle's value, that the model still accepts and initializes with (a test sweeps
+// every declared bound through fmi2SetReal and initialization).
+
+/// Smallest mass, kg.
+const POSITIVE_MASS: Option<f64> = Some(1.0);
+/// Smallest moment of inertia, kg·m².
+const POSITIVE_INERTIA: Option<f64> = Some(0.01);
+/// Smallest suspension stiffness, N/m.
+const POSITIVE_STIFFNESS: Option<f64> = Some(1.0);
+/// Smallest series damping, N·s/m.
+const POSITIVE_DAMPING: Option<f64> = Some(1.0);
+/// Smallest length of a positive dimension (radius, half width, height), m.
+const POSITIVE_LENGTH: Option<f64> = Some(0.001);
+/// Smallest load, N.
+const POSITIVE_LOAD: Option<f64> = Some(1.0);
+/// Smallest modulus of elasticity, Pa.
+const POSITIVE_MODULUS: Option<f64> = Some(1e9);
+/// Largest Poisson ratio: ν < 0.5 (0.5 is the incompressible limit, where Kalker's
+/// coefficients and G = E/(2(1 + ν)) are no longer those of an elastic solid; steel 0.3).
+const POISSON_MAX: Option<f64> = Some(0.4999);
+/// Smallest friction coefficient μ > 0 (dry steel on steel 0.3–0.5).
+const POSITIVE_FRICTION: Option<f64> = Some(0.01);
+/// Smallest aerodynamic reference area (m²) or length (m): Eq. (11) needs A, L > 0.
+const POSITIVE_AERO_REFERENCE: Option<f64> = Some(0.01);
+/// Smallest gravitational acceleration g > 0, m/s².
+const POSITIVE_GRAVITY: Option<f64> = Some(0.1);
+
 /// The Real parameters, in `<ModelVariables>` order.
 pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.axle_load",
         "N",
-        NON_NEGATIVE,
+        POSITIVE_LOAD,
         ANY,
         "W: static axle load (Appendix B); informative, the static loads follow from the masses",
         vehicle.axle_load
@@ -704,7 +736,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.gravity",
         "m/s2",
-        NON_NEGATIVE,
+        POSITIVE_GRAVITY,
         ANY,
         "g: acceleration of gravity (standard gravity)",
         vehicle.gravity
@@ -712,7 +744,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.wheelset.mass",
         "kg",
-        NON_NEGATIVE,
+        POSITIVE_MASS,
         ANY,
         "m_w: wheelset mass (Appendix B)",
         vehicle.wheelset.mass
@@ -720,7 +752,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.wheelset.roll_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_wx: wheelset roll moment of inertia",
         vehicle.wheelset.roll_inertia
@@ -728,7 +760,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.wheelset.spin_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_wy: wheelset spin moment of inertia about the axle (gyroscopic terms of (A2), Eq. (10))",
         vehicle.wheelset.spin_inertia
@@ -736,7 +768,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.wheelset.yaw_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_wz: wheelset yaw moment of inertia",
         vehicle.wheelset.yaw_inertia
@@ -744,7 +776,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.wheelset.nominal_radius",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "R0: nominal rolling radius in (A1), (A2)",
         vehicle.wheelset.nominal_radius
@@ -752,7 +784,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.bogie_frame.mass",
         "kg",
-        NON_NEGATIVE,
+        POSITIVE_MASS,
         ANY,
         "m_t: bogie frame mass",
         vehicle.bogie_frame.mass
@@ -760,7 +792,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.bogie_frame.roll_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_tx: frame roll moment of inertia",
         vehicle.bogie_frame.roll_inertia
@@ -768,7 +800,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.bogie_frame.pitch_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_ty: frame pitch moment of inertia",
         vehicle.bogie_frame.pitch_inertia
@@ -776,7 +808,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.bogie_frame.yaw_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_tz: frame yaw moment of inertia",
         vehicle.bogie_frame.yaw_inertia
@@ -784,7 +816,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.bogie_frame.cg_height_above_rail",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "height of the frame's centre of gravity above the rail plane (lever arm of the cant acceleration in (A3))",
         vehicle.bogie_frame.cg_height_above_rail
@@ -792,7 +824,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.car_body.mass",
         "kg",
-        NON_NEGATIVE,
+        POSITIVE_MASS,
         ANY,
         "m_c: car body mass",
         vehicle.car_body.mass
@@ -800,7 +832,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.car_body.roll_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_cx: car body roll moment of inertia",
         vehicle.car_body.roll_inertia
@@ -808,7 +840,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.car_body.pitch_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_cy: car body pitch moment of inertia",
         vehicle.car_body.pitch_inertia
@@ -816,7 +848,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.car_body.yaw_inertia",
         "kg.m2",
-        NON_NEGATIVE,
+        POSITIVE_INERTIA,
         ANY,
         "I_cz: car body yaw moment of inertia",
         vehicle.car_body.yaw_inertia
@@ -824,7 +856,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.car_body.cg_height_above_rail",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "h_c: height of the car body's centre of gravity above the rail plane (lever arm in (A8))",
         vehicle.car_body.cg_height_above_rail
@@ -832,7 +864,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.primary.longitudinal_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_px: primary longitudinal stiffness per axle box",
         vehicle.primary.longitudinal_stiffness
@@ -840,7 +872,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.primary.frame_pitch_longitudinal_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_px1: primary longitudinal stiffness per axle box resisting frame pitch in (A7)",
         vehicle.primary.frame_pitch_longitudinal_stiffness
@@ -848,7 +880,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.primary.lateral_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_py: primary lateral stiffness per axle box",
         vehicle.primary.lateral_stiffness
@@ -856,7 +888,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.primary.vertical_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_pz: primary vertical stiffness per axle box",
         vehicle.primary.vertical_stiffness
@@ -872,7 +904,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.primary.half_width",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "d_zx: half the lateral distance between the axle boxes",
         vehicle.primary.half_width
@@ -880,7 +912,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.primary.half_wheelbase",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "l_t: half the wheelbase of a bogie",
         vehicle.primary.half_wheelbase
@@ -896,7 +928,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.longitudinal_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_tx1: secondary longitudinal stiffness per air spring",
         vehicle.secondary.longitudinal_stiffness
@@ -904,7 +936,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.lateral_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_ty1: secondary lateral stiffness per air spring",
         vehicle.secondary.lateral_stiffness
@@ -912,7 +944,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.vertical_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_tz1: secondary vertical stiffness per air spring",
         vehicle.secondary.vertical_stiffness
@@ -928,7 +960,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.half_width",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "d_kh: half the lateral distance between the air springs",
         vehicle.secondary.half_width
@@ -952,7 +984,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.half_bogie_distance",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "l_c: half the distance between the bogie centres",
         vehicle.secondary.half_bogie_distance
@@ -960,7 +992,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.lateral_damper.series_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_ty2: stiffness in series with the lateral damper (A13)",
         vehicle.secondary.lateral_damper.series_stiffness
@@ -968,7 +1000,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.lateral_damper.damping",
         "N.s/m",
-        NON_NEGATIVE,
+        POSITIVE_DAMPING,
         ANY,
         "c_ty2: lateral damper coefficient (must be > 0)",
         vehicle.secondary.lateral_damper.damping
@@ -992,7 +1024,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.yaw_damper.series_stiffness",
         "N/m",
-        NON_NEGATIVE,
+        POSITIVE_STIFFNESS,
         ANY,
         "k_sx: stiffness in series with each yaw damper (A14)",
         vehicle.secondary.yaw_damper.series_stiffness
@@ -1000,7 +1032,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.yaw_damper.damping",
         "N.s/m",
-        NON_NEGATIVE,
+        POSITIVE_DAMPING,
         ANY,
         "c_sx: yaw damper coefficient (must be > 0)",
         vehicle.secondary.yaw_damper.damping
@@ -1008,7 +1040,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.secondary.yaw_damper.half_width",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "d_sx: half the lateral distance between the yaw dampers",
         vehicle.secondary.yaw_damper.half_width
@@ -1032,7 +1064,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "vehicle.track_gauge.half_contact_distance",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_LENGTH,
         ANY,
         "d0: half the lateral distance between the nominal contact points",
         vehicle.track_gauge.half_contact_distance
@@ -1040,7 +1072,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "contact.material.young_modulus",
         "Pa",
-        NON_NEGATIVE,
+        POSITIVE_MODULUS,
         ANY,
         "E: Young's modulus of wheel and rail",
         contact.material.young_modulus_pa
@@ -1049,14 +1081,14 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
         "contact.material.poisson_ratio",
         "1",
         NON_NEGATIVE,
-        Some(0.5),
+        POISSON_MAX,
         "nu: Poisson's ratio of wheel and rail (below 0.5)",
         contact.material.poisson_ratio
     ),
     real!(
         "contact.material.shear_modulus",
         "Pa",
-        NON_NEGATIVE,
+        POSITIVE_MODULUS,
         ANY,
         "G: shear modulus of wheel and rail (Eq. (4))",
         contact.material.shear_modulus_pa
@@ -1064,7 +1096,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "contact.friction_coefficient",
         "1",
-        NON_NEGATIVE,
+        POSITIVE_FRICTION,
         Some(1.0),
         "f: wheel-rail friction coefficient (Eq. (7)), in (0, 1]",
         contact.friction_coefficient
@@ -1136,7 +1168,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "wheelset_geometry.contact_model.axle_load",
         "N",
-        NON_NEGATIVE,
+        POSITIVE_LOAD,
         Some(1e6),
         "W: reference axle load of the quasi-elastic contact table, (0, 1e6] N",
         contact_model.quasi_elastic.axle_load
@@ -1161,7 +1193,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
         "wheelset_geometry.contact_model.poisson_ratio",
         "1",
         NON_NEGATIVE,
-        Some(0.5),
+        POISSON_MAX,
         "nu: Poisson's ratio of the quasi-elastic contact table (below 0.5)",
         contact_model.quasi_elastic.poisson_ratio
     ),
@@ -1288,7 +1320,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "aero.reference_area",
         "m2",
-        NON_NEGATIVE,
+        POSITIVE_AERO_REFERENCE,
         Some(100.0),
         "A: reference area of the coefficients (Eq. (11))",
         aero.parameters.reference_area
@@ -1296,7 +1328,7 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     real!(
         "aero.reference_length",
         "m",
-        NON_NEGATIVE,
+        POSITIVE_AERO_REFERENCE,
         Some(100.0),
         "L: reference length of the moment coefficients (Eq. (11))",
         aero.parameters.reference_length
@@ -1319,10 +1351,11 @@ pub const REAL_PARAMETERS: [RealParameter; 83] = [
     ),
     real!(
         "integrator.absolute_tolerance",
-        "",
+        "1",
         NON_NEGATIVE,
         ANY,
-        "absolute tolerance per state of the adaptive method, in the state's SI unit",
+        "absolute tolerance per state of the adaptive method, a number applied in each state's \
+         SI unit (m, rad, m/s, rad/s): unit 1 because one value serves states of four units",
         integrator.tolerances.absolute
     ),
     real!(

@@ -1,7 +1,8 @@
 //! The variable table of the vehicle FMU and the map from value references to what they read
 //! or write.
 //!
-//! Value references are assigned in table order, 1, 2, 3, …, block after block:
+//! Value references are assigned 1, 2, 3, …, block after block (the rows of
+//! `<ModelVariables>` are then grouped by their structured names, see [`variables`]):
 //!
 //! | block | what | source |
 //! |---|---|---|
@@ -11,6 +12,7 @@
 //! | locals | N, Q, P, Q/P and unloading of each wheel | [`WheelQuantity`] |
 //! | locals | aerodynamic loads on the car body | [`AeroQuantity`] |
 //! | parameters | Real, enumeration, Boolean, String | [`super::parameters`] |
+//! | parameters | each enumeration again as an Integer (`track.kind_number`) | [`super::parameters`] |
 //!
 //! [`slot`] maps a value reference to its [`Slot`] and [`variable`] builds the table row of a
 //! slot, so the run-time dispatch and `modelDescription.xml` cannot disagree; any change of a
@@ -25,6 +27,7 @@ use super::parameters::{
 use crate::fmi::model::{
     BaseUnit, EnumerationItem, EnumerationType, StartValue, UnitDefinition, Variable,
 };
+use crate::fmi::structure::grouped_by_structure;
 use crate::vehicle::state::{index, STATE_COUNT, STATE_TABLE};
 
 /// Value reference of the input `vehicle.v`.
@@ -253,10 +256,16 @@ pub enum Slot {
     Boolean(usize),
     /// [`STRING_PARAMETERS`]`[k]`.
     String(usize),
+    /// [`ENUMERATION_PARAMETERS`]`[k]` as an Integer: its item value, for importers that skip
+    /// Enumeration variables (libcosim of the Open Simulation Platform).
+    EnumerationNumber(usize),
 }
 
+/// Suffix of the Integer twin of an enumeration parameter: `track.kind` → `track.kind_number`.
+pub const ENUMERATION_NUMBER_SUFFIX: &str = "_number";
+
 /// Sizes of the blocks in value-reference order.
-const BLOCKS: [usize; 9] = [
+const BLOCKS: [usize; 10] = [
     2,
     OUTPUT_COUNT,
     LOCAL_STATE_COUNT,
@@ -266,6 +275,7 @@ const BLOCKS: [usize; 9] = [
     ENUMERATION_PARAMETERS.len(),
     BOOLEAN_PARAMETERS.len(),
     STRING_PARAMETERS.len(),
+    ENUMERATION_PARAMETERS.len(),
 ];
 
 /// Number of variables (the largest value reference).
@@ -308,7 +318,8 @@ pub fn slot(value_reference: u32) -> Option<Slot> {
                 5 => Slot::Real(offset),
                 6 => Slot::Enumeration(offset),
                 7 => Slot::Boolean(offset),
-                _ => Slot::String(offset),
+                8 => Slot::String(offset),
+                _ => Slot::EnumerationNumber(offset),
             });
         }
         offset -= size;
@@ -417,6 +428,33 @@ pub fn variable(
                 row
             }
         }
+        Slot::EnumerationNumber(k) => {
+            let entry = &ENUMERATION_PARAMETERS[k];
+            let values = ENUMERATION_TYPES
+                .iter()
+                .find(|info| info.name == entry.type_name)
+                .map(|info| info.items.iter().map(|&(value, _, _)| value));
+            let low = values.clone().and_then(Iterator::min).unwrap_or(0);
+            let high = values.and_then(Iterator::max).unwrap_or(0);
+            let row = Variable::integer(
+                format!("{}{ENUMERATION_NUMBER_SUFFIX}", entry.name),
+                value_reference,
+            )
+            .parameter()
+            .start(StartValue::Integer((entry.get)(defaults)))
+            .min(f64::from(low))
+            .max(f64::from(high))
+            .description(format!(
+                "{} as the Integer item value of {} ({}); the same parameter as {}: setting \
+                 either sets both (for importers that skip Enumeration variables, e.g. libcosim)",
+                entry.description, entry.type_name, entry.name, entry.name
+            ));
+            if is_tunable(entry.name) {
+                row.tunable()
+            } else {
+                row
+            }
+        }
         Slot::Boolean(k) => {
             let entry = &BOOLEAN_PARAMETERS[k];
             Variable::boolean(entry.name, value_reference)
@@ -434,14 +472,19 @@ pub fn variable(
     }
 }
 
-/// The whole table, value references 1 … [`VARIABLE_COUNT`].
+/// The whole table, value references 1 … [`VARIABLE_COUNT`], in the order of
+/// [`grouped_by_structure`]: every record and array element (`vehicle.…`, `wheelset[2].…`,
+/// `wheelset[2].left.…`) is one consecutive run of rows, in the order of its first row in
+/// value-reference order.
 pub fn variables() -> Vec<Variable> {
     let defaults = super::parameters::FmuParameters::default();
-    (1..=VARIABLE_COUNT as u32)
-        .filter_map(|value_reference| {
-            slot(value_reference).map(|slot| variable(slot, value_reference, &defaults))
-        })
-        .collect()
+    grouped_by_structure(
+        (1..=VARIABLE_COUNT as u32)
+            .filter_map(|value_reference| {
+                slot(value_reference).map(|slot| variable(slot, value_reference, &defaults))
+            })
+            .collect(),
+    )
 }
 
 /// The enumeration types of the parameters.
@@ -600,9 +643,9 @@ mod tests {
         );
         let table = variables();
         assert_eq!(table.len(), VARIABLE_COUNT);
-        for (position, row) in table.iter().enumerate() {
-            assert_eq!(row.value_reference as usize, position + 1);
-        }
+        let mut references: Vec<u32> = table.iter().map(|row| row.value_reference).collect();
+        references.sort_unstable();
+        assert!(references.iter().copied().eq(1..=VARIABLE_COUNT as u32));
         let wheel = table
             .iter()
             .find(|row| row.name == "wheelset[3].right.derailment_quotient")
