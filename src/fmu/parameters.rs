@@ -9,9 +9,12 @@
 //! the moment), and [`FmuParameters::configuration`] turns the current choice into the
 //! `Configuration` the command line also runs.
 //!
-//! Ranges (`min`, `max`) are hints that the FMI layer enforces when a value is set; the
-//! complete validation (strict positivity, consistency between values) is that of
-//! [`Configuration::validate`] and runs at initialization, with its message naming the value.
+//! Ranges (`min`, `max`) are declared so that every value inside is accepted: the FMI layer
+//! refuses a value outside when it is set, and a strictly positive quantity has a small
+//! positive `min` (FMI's `min` is inclusive; see `POSITIVE_MASS` and its neighbours). The
+//! consistency between values (the geometry against the profiles, the quasi-static start) is
+//! checked by [`Configuration::validate`] and the model build at initialization, with a
+//! message naming the value.
 
 use crate::aero::{
     AeroCoefficients, AeroModel, AeroParameters, CrosswindTable, MomentSignConvention,
