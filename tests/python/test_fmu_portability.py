@@ -261,11 +261,13 @@ def test_each_enumeration_is_also_an_integer_parameter_of_the_same_value(master,
                     if v.type == "Enumeration" and v.causality == "parameter"]
     assert len(enumerations) == 6
     slave = master.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.enterInitializationMode()
     for variable in enumerations:
         twin = next(v for v in description.modelVariables
                     if v.name == variable.name + "_number")
-        assert twin.type == "Integer" and twin.start == variable.start
-        items = [item.value for item in variable.declaredType.items]
+        assert twin.type == "Integer" and int(twin.start) == int(variable.start)
+        items = [int(item.value) for item in variable.declaredType.items]
         assert (int(twin.min), int(twin.max)) == (min(items), max(items))
         for item in items:
             slave.setInteger([twin.valueReference], [item])
