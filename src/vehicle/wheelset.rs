@@ -36,6 +36,29 @@ pub const MAX_NORMAL_FORCE_ITERATIONS: usize = 20;
 /// quadratic convergence, where the first-order error estimate of the iteration holds.
 const ASYMPTOTIC_STEP: f64 = 1e-4;
 
+/// Round-off of one evaluated residual `N − (b + X_L·F_yL + X_R·F_yR)`, in units of
+/// `f64::EPSILON` times the sum of the magnitudes of its terms. Each term carries the rounding
+/// of its own evaluation: N = c³ two roundings, the products and sums one each, and the creep
+/// force F_y that of the creep law (a square root, a cube root, a division and the saturation's
+/// polynomial, some 10 roundings); 32 bounds this with a margin of two.
+const RESIDUAL_ROUNDOFF_ULPS: f64 = 32.0;
+
+/// A correction that shrank by less than this factor from the previous one is no longer
+/// converging at Newton's rate (which would shrink it quadratically, at least by this much
+/// once it is as small as the round-off bound).
+const STAGNATION_RATIO: f64 = 0.5;
+
+/// Whether a Newton iteration has converged: its correction `size` is below the absolute
+/// `tolerance`, or the iteration stagnates (the correction did not shrink by
+/// [`STAGNATION_RATIO`] from `previous`) while the correction is below `roundoff`, the size
+/// that rounding of the residual alone produces. Below `roundoff` the computed correction is
+/// noise, so further iterations cannot improve the solution; the accepted normal forces are
+/// then accurate to `max(tolerance, roundoff)` to first order.
+#[inline]
+fn has_converged(size: f64, previous: f64, tolerance: f64, roundoff: f64) -> bool {
+    size < tolerance || (size > STAGNATION_RATIO * previous && size <= roundoff)
+}
+
 /// Constant properties of a wheelset in the model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct WheelsetProperties {
@@ -438,7 +461,13 @@ impl Prepared {
     }
 
     /// One Newton iteration (number `iteration`, from 1) on the normal forces; on
-    /// convergence the result is written to `converged`.
+    /// convergence the result is written to `converged`. Converged (see [`has_converged`])
+    /// when the correction is below the absolute tolerance, when the first-order error
+    /// estimate is below it in the range of quadratic convergence, or when the correction
+    /// stagnates at the round-off of the residual; the accepted normal forces are then
+    /// accurate to `max(tolerance, roundoff)` (first order), where `roundoff` is
+    /// [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through the
+    /// inverse Jacobian.
     fn iterate(
         &self,
         properties: &WheelsetProperties,
@@ -469,6 +498,25 @@ impl Prepared {
             [-residual[0], -residual[1]]
         };
         let size = correction[0].abs().max(correction[1].abs());
+        // The part of the correction that rounding of the residual can produce: the round-off
+        // of each residual row (a few ulp of the magnitudes of its terms, which in flange
+        // contact are much larger than N), through the inverse Jacobian.
+        let roundoff_of_row = |row: usize| {
+            RESIDUAL_ROUNDOFF_ULPS
+                * f64::EPSILON
+                * (normal[row - 1].abs()
+                    + full.base[row].abs()
+                    + (full.left[row] * left_forces.lateral).abs()
+                    + (full.right[row] * right_forces.lateral).abs())
+        };
+        let (roundoff_0, roundoff_1) = (roundoff_of_row(1), roundoff_of_row(2));
+        let roundoff = if determinant.is_normal() {
+            (j11.abs() * roundoff_0 + j01.abs() * roundoff_1)
+                .max(j00.abs() * roundoff_1 + j10.abs() * roundoff_0)
+                / determinant.abs()
+        } else {
+            roundoff_0.max(roundoff_1)
+        };
         // The accepted normal forces are `target`, the solution of the linear system for the
         // creep forces at the current iterate; their error is (I − J)·(iterate − solution) ≈
         // (I − J)·(−correction) to first order.
@@ -480,7 +528,7 @@ impl Prepared {
                     + full.right[2] * right_slope * correction[1])
                     .abs(),
             );
-        if size < properties.tolerance
+        if has_converged(size, state.last_correction, properties.tolerance, roundoff)
             || (error < properties.tolerance && size < ASYMPTOTIC_STEP * normal[0].min(normal[1]))
         {
             *converged = Converged {
@@ -717,6 +765,76 @@ mod tests {
     /// Distance in units in the last place.
     fn ulps(a: f64, b: f64) -> u64 {
         (a.to_bits() as i64 - b.to_bits() as i64).unsigned_abs()
+    }
+
+    #[test]
+    fn a_correction_counts_as_converged_below_the_tolerance_or_stagnating_at_round_off() {
+        let (tolerance, roundoff) = (1e-4, 1e-3);
+        // Quadratic convergence: accepted only once below the tolerance.
+        let mut previous = f64::INFINITY;
+        for size in [2.6e4, 160.0, 0.3, 5e-4] {
+            assert!(
+                !has_converged(size, previous, tolerance, roundoff),
+                "{size}"
+            );
+            previous = size;
+        }
+        assert!(has_converged(2e-8, previous, tolerance, roundoff));
+        // Stagnation below the round-off bound is convergence; the first correction is not
+        // stagnating (nothing before it).
+        assert!(!has_converged(4e-4, f64::INFINITY, tolerance, roundoff));
+        assert!(has_converged(4e-4, 5e-4, tolerance, roundoff));
+        assert!(has_converged(4e-4, 3e-4, tolerance, roundoff));
+        // Still shrinking at Newton's rate, or stagnating above round-off: not converged.
+        assert!(!has_converged(4e-4, 1e-3, tolerance, roundoff));
+        assert!(!has_converged(2e-3, 2.1e-3, tolerance, roundoff));
+    }
+
+    /// Newton's method on `N = T(N)` with `T(N) = c·N^{2/3}`, with `T` evaluated as a
+    /// difference of two terms of size `offset` ≫ N (as in flange contact, where the creep-force
+    /// terms are much larger than N): its round-off is a few ulp of `offset`.
+    fn stagnating_newton(offset: f64, roundoff_aware: bool) -> Result<(usize, f64), f64> {
+        let (c, tolerance) = (50.0, 1e-9 * 1e5);
+        let mut normal = 5e4;
+        let mut previous = f64::INFINITY;
+        for iteration in 1..=MAX_NORMAL_FORCE_ITERATIONS {
+            let target = (offset + c * cube_root_of(normal * normal)) - offset;
+            let residual = normal - target;
+            let slope = 1.0 - 2.0 / 3.0 * target / normal;
+            let size = (residual / slope).abs();
+            let roundoff = if roundoff_aware {
+                RESIDUAL_ROUNDOFF_ULPS * f64::EPSILON * (normal + 2.0 * offset + target)
+                    / slope.abs()
+            } else {
+                0.0
+            };
+            if has_converged(size, previous, tolerance, roundoff) {
+                return Ok((iteration, normal));
+            }
+            previous = size;
+            normal -= residual / slope;
+        }
+        Err(previous)
+    }
+
+    #[test]
+    fn newton_stagnating_at_round_off_converges_to_round_off_accuracy() {
+        let exact = 50.0f64.powi(3);
+        // Without large terms the absolute tolerance is reached as before.
+        let (iterations, normal) = stagnating_newton(0.0, true).unwrap();
+        assert!(iterations <= 8 && (normal - exact).abs() < 1e-4, "{normal}");
+        // Terms of 1e13 N: rounding of the residual is about 2e-3 N, above the tolerance of
+        // 1e-4 N, and the absolute criterion alone is not met in the iterations allowed.
+        let offset = 1e13;
+        let correction = stagnating_newton(offset, false).unwrap_err();
+        assert!(correction > 1e-4, "{correction}");
+        let (iterations, normal) = stagnating_newton(offset, true).unwrap();
+        let bound = RESIDUAL_ROUNDOFF_ULPS * f64::EPSILON * 2.0 * offset * 3.0;
+        assert!(iterations < MAX_NORMAL_FORCE_ITERATIONS);
+        assert!(
+            (normal - exact).abs() <= bound,
+            "{normal} vs {exact}, bound {bound}"
+        );
     }
 
     #[test]
