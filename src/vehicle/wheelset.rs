@@ -488,14 +488,13 @@ impl Prepared {
         let j10 = -full.left[2] * left_slope;
         let j11 = 1.0 - full.right[2] * right_slope;
         let determinant = j00 * j11 - j01 * j10;
-        let correction = if determinant.is_normal() {
-            let inverse = 1.0 / determinant;
-            [
+        let inverse = determinant.is_normal().then(|| 1.0 / determinant);
+        let correction = match inverse {
+            Some(inverse) => [
                 -(j11 * residual[0] - j01 * residual[1]) * inverse,
                 -(j00 * residual[1] - j10 * residual[0]) * inverse,
-            ]
-        } else {
-            [-residual[0], -residual[1]]
+            ],
+            None => [-residual[0], -residual[1]],
         };
         let size = correction[0].abs().max(correction[1].abs());
         // The part of the correction that rounding of the residual can produce: the round-off
@@ -510,12 +509,13 @@ impl Prepared {
                     + (full.right[row] * right_forces.lateral).abs())
         };
         let (roundoff_0, roundoff_1) = (roundoff_of_row(1), roundoff_of_row(2));
-        let roundoff = if determinant.is_normal() {
-            (j11.abs() * roundoff_0 + j01.abs() * roundoff_1)
-                .max(j00.abs() * roundoff_1 + j10.abs() * roundoff_0)
-                / determinant.abs()
-        } else {
-            roundoff_0.max(roundoff_1)
+        let roundoff = match inverse {
+            Some(inverse) => {
+                (j11.abs() * roundoff_0 + j01.abs() * roundoff_1)
+                    .max(j00.abs() * roundoff_1 + j10.abs() * roundoff_0)
+                    * inverse.abs()
+            }
+            None => roundoff_0.max(roundoff_1),
         };
         // The accepted normal forces are `target`, the solution of the linear system for the
         // creep forces at the current iterate; their error is (I − J)·(iterate − solution) ≈
