@@ -24,7 +24,7 @@ when the amplitude of the last windows decays (fitted exponential rate < 0).
 
 Usage (after `cargo run --release -p fmu-build`, in the environment of examples/requirements.txt):
 
-    python examples/fmu_path_following.py [--fmu target/fmu/RailVehicle.fmu] [--range 440 500]
+    python examples/fmu_path_following.py [--fmu target/fmu/RailVehicle.fmu] [--range 180 220]
 
 It prints every run and, last, a CSV line `case,nonlinear_critical_kmh,hopf_kmh`.
 """
@@ -343,7 +343,7 @@ def follow_path(vehicle, speeds, step, tolerance, disturbance):
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fmu", default=str(ROOT / "target" / "fmu" / "RailVehicle.fmu"))
-    parser.add_argument("--range", nargs=2, type=float, default=[440.0, 500.0],
+    parser.add_argument("--range", nargs=2, type=float, default=[180.0, 220.0],
                         metavar=("LOW", "HIGH"),
                         help="speed range of the upward branch, km/h (the native analysis: "
                              "100 900; both on its grid of multiples of the step)")

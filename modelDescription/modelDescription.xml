@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{54d4efcc-a074-81c1-936a-03e326c4346f}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{27d16f92-0938-8c6f-9be3-3c793e929f28}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -596,11 +596,11 @@
     <ScalarVariable name="profiles.rail_file_inclination" valueReference="148" description="inclination (slope) that rail profile files already have; builtin rails know their own" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.2" max="0.2" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="profiles.wheel_left" valueReference="192" description="left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (S1002, R-UIC519-A/B/H/I)" causality="parameter" variability="fixed">
-      <String start="profiles/MBench_S1002_v3.prw"/>
+    <ScalarVariable name="profiles.wheel_left" valueReference="192" description="left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (LMA, S1002, R-UIC519-A/B/H/I)" causality="parameter" variability="fixed">
+      <String start="profiles/lma_analytic_sections.txt"/>
     </ScalarVariable>
     <ScalarVariable name="profiles.wheel_right" valueReference="193" description="right wheel profile (as profiles.wheel_left)" causality="parameter" variability="fixed">
-      <String start="profiles/MBench_S1002_v3.prw"/>
+      <String start="profiles/lma_analytic_sections.txt"/>
     </ScalarVariable>
     <ScalarVariable name="profiles.rail_left" valueReference="194" description="left rail profile: a file relative to the resources directory (or absolute), or a builtin name (UIC60, S-UIC519-A)" causality="parameter" variability="fixed">
       <String start="profiles/MBench_UIC60_v3.prr"/>
@@ -615,7 +615,7 @@
       <Real unit="m" min="0.0" max="0.05" start="0.014"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.flange_back_spacing" valueReference="151" description="distance between the flange backs of the two wheels" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.4" max="2.0" start="1.36"/>
+      <Real unit="m" min="0.4" max="2.0" start="1.353"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.tape_circle_offset" valueReference="152" description="lateral distance from a wheel's flange back to its tape circle" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="0.2" start="0.07"/>
@@ -648,10 +648,10 @@
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="contact_table.half_width" valueReference="160" description="largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.012"/>
+      <Real unit="m" min="9.999999999999999e-6" max="0.05" start="0.012"/>
     </ScalarVariable>
     <ScalarVariable name="contact_table.step" valueReference="161" description="grid step of the contact table" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.0001"/>
+      <Real unit="m" min="1e-6" max="0.001" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="track.radius" valueReference="162" description="R: signed curve radius, + = curve to the right, |R| &gt;= 100 m (kinds circular, transition)" causality="parameter" variability="fixed">
       <Real unit="m" start="6000.0"/>
@@ -690,19 +690,19 @@
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.step" valueReference="177" description="step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step" causality="parameter" variability="tunable">
-      <Real unit="s" min="0.0" max="0.1" start="0.001"/>
+      <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.relative_tolerance" valueReference="178" description="relative tolerance per state of the adaptive method" causality="parameter" variability="tunable">
-      <Real unit="1" min="0.0" start="1e-6"/>
+      <Real unit="1" min="1e-12" max="0.1" start="1e-6"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.absolute_tolerance" valueReference="179" description="absolute tolerance per state of the adaptive method, a number applied in each state's SI unit (m, rad, m/s, rad/s): unit 1 because one value serves states of four units" causality="parameter" variability="tunable">
-      <Real unit="1" min="0.0" start="1e-9"/>
+      <Real unit="1" min="1e-15" max="0.1" start="1e-9"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.max_step" valueReference="180" description="largest step of the adaptive method" causality="parameter" variability="tunable">
-      <Real unit="s" min="0.0" start="0.01"/>
+      <Real unit="s" min="1e-12" max="1.0" start="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.min_step" valueReference="181" description="smallest step of the adaptive method before a step is discarded" causality="parameter" variability="tunable">
-      <Real unit="s" min="0.0" start="1e-9"/>
+      <Real unit="s" min="1e-12" max="1.0" start="1e-9"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.method" valueReference="189" description="time integration method inside each communication step" causality="parameter" variability="tunable">
       <Enumeration declaredType="IntegratorMethod" start="1"/>

@@ -3,10 +3,12 @@
 //! critical speed, and a clean stop when a wheelset leaves the contact table.
 //!
 //! The runs use narrow speed ranges around the linear critical speed (computed here, not
-//! copied from a run) so that the file finishes in seconds.
+//! copied from a run) so that the file finishes in seconds, and the S1002/UIC60 1:40 pair at
+//! 1360 mm, for which these ranges were chosen.
 
 use railhunt::analysis::cases::{paper_cases, StabilityCase};
 use railhunt::analysis::equilibrium::linear_critical_speed;
+use railhunt::analysis::pairing::{find_pair, S1002_PAIR};
 use railhunt::analysis::path_following::{
     follow_path, judge_motion, BranchEnd, Motion, MotionCriteria, PathFollowing,
     PathFollowingSettings, RunPurpose, Transition, Verdict, WindowSummary, KMH,
@@ -15,11 +17,16 @@ use railhunt::contact::pair::current_directory;
 use railhunt::vehicle::model::VehicleModel;
 use std::sync::Arc;
 
+/// The paper case `name` with the S1002/UIC60 1:40 pair.
 fn case(name: &str) -> StabilityCase {
-    paper_cases()
+    let mut case = paper_cases()
         .into_iter()
         .find(|c| c.name == name)
-        .expect("a paper case")
+        .expect("a paper case");
+    find_pair(S1002_PAIR, &[])
+        .expect("a built-in pair")
+        .apply_to(&mut case);
+    case
 }
 
 fn model(case: &StabilityCase) -> Arc<VehicleModel> {

@@ -3,9 +3,14 @@
 //! curving against the cant deficiency, decay below and a bounded flange-contact limit cycle
 //! above the critical speed, the linear critical speed against simulation, step-size
 //! convergence, Klingel's kinematic frequency, bad input, and no heap allocation in a step.
+//!
+//! The runs use the S1002/UIC60 1:40 pair at 1360 mm ([`s1002`]): their speeds and amplitudes
+//! (a limit cycle at 480 km/h, the kinematic modes at low speed) were chosen for its contact
+//! geometry, and the physics they check does not depend on the pair.
 
 use railhunt::analysis::equilibrium::{linear_critical_speed, linear_modes, quasi_static_state};
 use railhunt::analysis::oscillation::analyse;
+use railhunt::analysis::pairing::{find_pair, S1002_PAIR};
 use railhunt::configuration::Configuration;
 use railhunt::contact::conicity::equivalent_conicity;
 use railhunt::contact::elastic::ContactModel;
@@ -61,10 +66,20 @@ fn build(configuration: &Configuration) -> Arc<VehicleModel> {
     )
 }
 
+/// The paper's vehicle on its curve with S1002 wheels on UIC60 1:40 rails at 1360 mm.
+fn s1002() -> Configuration {
+    let pair = find_pair(S1002_PAIR, &[]).expect("a built-in pair");
+    Configuration {
+        profiles: pair.profiles,
+        wheelset_geometry: pair.wheelset_geometry,
+        ..Configuration::default()
+    }
+}
+
 fn straight() -> Configuration {
     Configuration {
         track: Track::Straight,
-        ..Configuration::default()
+        ..s1002()
     }
 }
 
@@ -303,7 +318,7 @@ fn mean_wheelset_offset(x: &State) -> f64 {
 
 #[test]
 fn curving_offsets_follow_the_cant_deficiency() {
-    let configuration = Configuration::default();
+    let configuration = s1002();
     let model = build(&configuration);
     let curve = *model.track().curve_geometry().expect("the paper's curve");
     let p = model.parameters();
@@ -456,7 +471,7 @@ fn below_the_critical_speed_a_disturbance_decays_above_it_a_flange_contact_limit
     // track this pair's limit cycles stay on the tread (1.6 mm at 1230 km/h); on the curve the
     // cant deficiency presses the wheelsets outwards, and above the critical speed the limit
     // cycle reaches the flange root.
-    let model = build(&Configuration::default());
+    let model = build(&s1002());
     let speeds = [360.0 * KMH];
     let states = quasi_static_along(&model, &speeds[..1]);
     let (below, equilibrium) = (speeds[0], states[0]);
@@ -779,7 +794,7 @@ fn bad_inputs_stop_a_run_before_its_first_step() {
 
 #[test]
 fn a_simulation_step_allocates_nothing() {
-    let model = build(&Configuration::default());
+    let model = build(&s1002());
     let speed = 300.0 * KMH;
     let mut start =
         quasi_static_state(&model, &inputs(speed), 0.0, &[0.0; STATE_COUNT]).expect("equilibrium");

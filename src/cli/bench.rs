@@ -194,10 +194,10 @@ fn print_dynamics(dynamics: &DynamicsFigures) {
     );
 }
 
-/// Speed of the limit cycle the dynamics figures are measured on, km/h: the paper's curve
-/// without aerodynamic load hunts between its Hopf speed (464 km/h) and about 495 km/h
-/// (`docs/stability.md`); at the 300 km/h the default vehicle is stable.
-const LIMIT_CYCLE_SPEED_KMH: f64 = 480.0;
+/// Speed of the limit cycle the dynamics figures are measured on, km/h: 300 km/h, the speed of
+/// the paper's comparisons; with the default (LMA) pair the paper's curve without aerodynamic
+/// load hunts from its Hopf speed (196 km/h) to about 520 km/h (`docs/stability.md`).
+const LIMIT_CYCLE_SPEED_KMH: f64 = 300.0;
 
 /// Wall time of the path following and linear critical speed of the seven curve cases, as
 /// `railhunt critical-speed --case all` runs them (on the threads of the global pool).

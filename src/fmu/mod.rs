@@ -205,9 +205,21 @@ struct Run {
     simulation: Simulation,
     /// Diagnostics at the current state and inputs, computed when first read.
     diagnostics: OnceCell<Result<Diagnostics, String>>,
-    /// The wheels' unloading and Nadal episodes, checked at every communication point.
+    /// The wheels' unloading and Nadal episodes, checked at every communication point whose
+    /// wheel forces the master reads, and otherwise every [`EDGE_WATCH_INTERVAL`].
     watch: EdgeWatch,
+    /// Simulated time of the last check of `watch`, s.
+    watched_at: f64,
 }
+
+/// Longest simulated time between two checks of the wheels' unloading and Nadal episodes, s,
+/// when the master does not read the wheel forces itself: 10 ms. A check costs one evaluation
+/// of the wheel forces, a quarter of an RK4 step; checking every 10 ms keeps it below 3 % of
+/// the run at the default 1 ms step, and 10 ms is half the unloading time that is reported
+/// ([`crate::vehicle::safety::UNLOADED_WARNING_TIME`]). A Q/P excursion above Nadal's limit
+/// shorter than 10 ms between two checks is not reported; a master that reads the forces at
+/// every step has every communication point checked, at no extra cost.
+pub const EDGE_WATCH_INTERVAL: f64 = 0.01;
 
 /// The RailVehicle FMU: parameters, inputs, and after initialization the running simulation.
 #[derive(Debug, Clone)]
@@ -299,6 +311,7 @@ impl VehicleFmu {
             simulation,
             diagnostics: OnceCell::new(),
             watch: EdgeWatch::new(configuration.contact.friction_coefficient),
+            watched_at: f64::NEG_INFINITY,
         });
         Ok(report)
     }
@@ -665,20 +678,34 @@ impl CoSimModel for VehicleFmu {
             let (state, controller) = (*simulation.state(), simulation.controller());
             simulation.restore(state, current_time, controller);
         }
+        let before = simulation.time();
+        if let Some(Ok(diagnostics)) = run.diagnostics.get() {
+            // The master read the forces at this point: they are checked at no cost.
+            if before > run.watched_at {
+                for warning in run.watch.observe(before, diagnostics) {
+                    log.warning(warning);
+                }
+                run.watched_at = before;
+            }
+        }
         run.diagnostics = OnceCell::new();
         match simulation.advance_to(current_time + step_size, |_, _| {}) {
             Ok(()) => {
-                // The wheel forces at the new communication point, kept for the getters.
-                let forces = run.diagnostics.get_or_init(|| {
-                    simulation
-                        .model()
-                        .diagnostics(simulation.time(), simulation.state(), &inputs)
-                        .map_err(|failure| failure.to_string())
-                });
-                if let Ok(diagnostics) = forces {
-                    for warning in run.watch.observe(simulation.time(), diagnostics) {
-                        log.warning(warning);
+                let now = simulation.time();
+                if now - run.watched_at >= EDGE_WATCH_INTERVAL {
+                    // The wheel forces at the new communication point, kept for the getters.
+                    let forces = run.diagnostics.get_or_init(|| {
+                        simulation
+                            .model()
+                            .diagnostics(now, simulation.state(), &inputs)
+                            .map_err(|failure| failure.to_string())
+                    });
+                    if let Ok(diagnostics) = forces {
+                        for warning in run.watch.observe(now, diagnostics) {
+                            log.warning(warning);
+                        }
                     }
+                    run.watched_at = now;
                 }
                 StepOutcome::Ok
             }
@@ -786,6 +813,7 @@ impl CoSimModel for VehicleFmu {
             simulation,
             diagnostics: OnceCell::new(),
             watch: EdgeWatch::new(configuration.contact.friction_coefficient),
+            watched_at: f64::NEG_INFINITY,
         });
         Ok(())
     }

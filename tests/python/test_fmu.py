@@ -145,15 +145,16 @@ def test_the_archive_holds_binary_resources_documentation_and_model_description(
 COEFFICIENTS = {"lift": -0.02797, "side": 0.33856, "roll": 0.04379, "pitch": -0.058333,
                 "yaw": -0.75349}
 #: A ramp through the linear critical speed of the default vehicle on the default curve
-#: (R 6000 m, h 0.06 m: about 464 km/h with a 2.3 Hz mode, from
-#: `railhunt::analysis::equilibrium::linear_critical_speed`), starting below the speed
-#: (480 km/h) from which Newton's method needs a continuation for the quasi-static start.
-RAMP_KMH = (420.0, 510.0)
+#: (R 6000 m, h 0.06 m, the LMA/UIC60 pair: about 196 km/h with a 1.7 Hz mode, from
+#: `railhunt::analysis::equilibrium::linear_critical_speed`).
+RAMP_KMH = (170.0, 230.0)
+#: The linear critical speed the ramp crosses, km/h (`railhunt critical-speed --case no-aero`).
+CRITICAL_KMH = 196.2
 GUST = (15.0, 0.3, 0.4)  # peak m/s, start s, length s
 
 
 def native_signals(duration=DURATION, step=STEP):
-    """The inputs of `railhunt simulate --speed 420:510 --gust 15:0.3:0.4` at every
+    """The inputs of `railhunt simulate --speed 170:230 --gust 15:0.3:0.4` at every
     communication point, evaluated as the command line evaluates them (the same float
     operations), so that simulate_fmu's interpolation returns them exactly."""
     count = round(duration / step)
@@ -175,8 +176,8 @@ def test_simulate_fmu_with_a_speed_ramp_through_the_critical_speed_and_a_gust_eq
         fmu_path, unzipped, railhunt_bin, tmp_path):
     shutil.copytree(Path(unzipped) / "resources" / "profiles", tmp_path / "profiles")
     configuration = {
-        "profiles": {"wheel_left": "profiles/MBench_S1002_v3.prw",
-                     "wheel_right": "profiles/MBench_S1002_v3.prw",
+        "profiles": {"wheel_left": "profiles/lma_analytic_sections.txt",
+                     "wheel_right": "profiles/lma_analytic_sections.txt",
                      "rail_left": "profiles/MBench_UIC60_v3.prr",
                      "rail_right": "profiles/MBench_UIC60_v3.prr",
                      "rail_file_inclination": 1.0 / 40.0},
@@ -218,7 +219,7 @@ def test_simulate_fmu_with_a_speed_ramp_through_the_critical_speed_and_a_gust_eq
     assert len(compared) >= len(OUTPUTS) + 4
     assert np.ptp(result["wheelset[1].y"]) > 1e-5, "the gust and the disturbance move wheelset 1"
     speed_kmh = 3.6 * native["speed_m_per_s"]
-    assert speed_kmh.min() < 464.0 < speed_kmh.max(), "the ramp crosses the critical speed"
+    assert speed_kmh.min() < CRITICAL_KMH < speed_kmh.max(), "the ramp crosses the critical speed"
 
 
 def test_states_restore_and_deserialise_to_a_bit_identical_continuation(master, vrs):
@@ -335,7 +336,7 @@ def test_a_wrong_guid_or_missing_resources_refuse_instantiation(master, unzipped
     damaged = master.slave(unzipped=unzipped_copy)
     with pytest.raises(Exception, match="Failed to instantiate"):
         damaged.instantiate(callbacks=master.callbacks)
-    assert "lacks profiles/MBench_S1002_v3.prw" in master.last_message()
+    assert "lacks profiles/lma_analytic_sections.txt" in master.last_message()
 
     (Path(unzipped_copy) / "resources" / "profiles").rename(Path(unzipped_copy) / "elsewhere")
     (Path(unzipped_copy) / "resources").rmdir()

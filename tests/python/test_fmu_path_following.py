@@ -4,7 +4,7 @@ critical speed v_n of the native analysis (`railhunt critical-speed --case no-ae
 native method.
 
 Coarse but faithful: the example runs with the native grid (multiples of 10 km/h), step,
-criteria and 1 km/h bracket, only over a narrower speed range (440–480 km/h, across the
+criteria and 1 km/h bracket, only over a narrower speed range (180–220 km/h, across the
 native v_h) than the native 100–900 km/h.
 """
 
@@ -36,10 +36,10 @@ def test_fmu_path_following_finds_the_native_nonlinear_critical_speed(fmu_path, 
     assert native_row["nonlinear_critical_kmh"], f"native run found no v_n:\n{native.stdout}"
     native_v_n = float(native_row["nonlinear_critical_kmh"])
     # The example's range must bracket the native v_n for the comparison to mean anything.
-    assert 440.0 < native_v_n < 480.0, f"native v_n {native_v_n} km/h is outside 440-480 km/h"
+    assert 180.0 < native_v_n < 220.0, f"native v_n {native_v_n} km/h is outside 180-220 km/h"
 
     example = subprocess.run([sys.executable, str(EXAMPLE), "--fmu", fmu_path,
-                              "--range", "440", "480"],
+                              "--range", "180", "220"],
                              capture_output=True, text=True, timeout=600)
     assert example.returncode == 0, example.stdout + example.stderr
     fmu_row = last_csv_row(example.stdout, "case,nonlinear_critical_kmh,hopf_grid_kmh")
