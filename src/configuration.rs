@@ -34,7 +34,7 @@ pub struct AeroSettings {
 #[serde(deny_unknown_fields, default)]
 pub struct Disturbance {
     /// Lateral displacement added to every wheelset, m. Default 1 mm: small against the flange
-    /// clearance (about 6 mm for S1002/UIC60) yet large enough to start a limit cycle above the
+    /// clearance (about 7 mm for LMA/UIC60 at 1353 mm) yet large enough to start a limit cycle above the
     /// critical speed within seconds.
     pub wheelset_lateral_displacement: f64,
     /// Lateral velocity added to every wheelset, m/s. Default 0.
@@ -112,7 +112,7 @@ pub struct Configuration {
 
 impl Default for Configuration {
     /// The paper's vehicle on the paper's curve (R = 6000 m, h = 0.06 m), no aerodynamic load,
-    /// RK4 at 1 ms, the default S1002/UIC60 1:40 pair.
+    /// RK4 at 1 ms, the paper's LMA/UIC60 1:40 pair at 1353 mm back-to-back.
     fn default() -> Self {
         Configuration {
             vehicle: VehicleParameters::default(),

@@ -142,9 +142,9 @@ fn a_centrifugal_wind_lowers_and_a_centripetal_wind_raises_the_linear_critical_s
     }
 }
 
-/// Largest half peak-to-peak lateral displacement of the four wheelsets over the last 4 s of
-/// a 24 s run from `start` at `speed`, m.
-fn settled_amplitude(case: &StabilityCase, speed: f64, start: &State) -> f64 {
+/// A run of `duration` s from `start` at `speed`: the largest half peak-to-peak lateral
+/// displacement of the four wheelsets over its last sixth, m, and its end state.
+fn run(case: &StabilityCase, speed: f64, start: &State, duration: f64) -> (f64, State) {
     let model = Arc::new(case.configuration.build_model(Path::new(".")).unwrap());
     let criteria = MotionCriteria::default();
     let setup = RunSetup {
@@ -153,10 +153,10 @@ fn settled_amplitude(case: &StabilityCase, speed: f64, start: &State) -> f64 {
         crosswind: case.crosswind,
         criteria: &criteria,
     };
-    let (history, failure) = record_history(&setup, speed, start, 24.0).unwrap();
+    let (history, failure) = record_history(&setup, speed, start, duration).unwrap();
     assert!(failure.is_none(), "{failure:?}");
     let tail = &history.states[history.states.len() * 5 / 6..];
-    index::WHEELSET_Y
+    let amplitude = index::WHEELSET_Y
         .iter()
         .map(|&i| {
             let (low, high) = tail
@@ -166,34 +166,40 @@ fn settled_amplitude(case: &StabilityCase, speed: f64, start: &State) -> f64 {
                 });
             0.5 * (high - low)
         })
-        .fold(0.0, f64::max)
+        .fold(0.0, f64::max);
+    (amplitude, *history.states.last().unwrap())
 }
 
 #[test]
 fn on_straight_track_the_hunting_bifurcation_of_the_paper_pair_is_subcritical() {
-    // Below the linear critical speed the rest state is stable, and yet a large hunting
-    // motion persists: the two coexist, which is what a subcritical bifurcation means
-    // (v_n < v_h).
+    // Below the linear critical speed the rest state is stable, and yet the hunting motion
+    // followed down from above it persists: the two coexist, which is what a subcritical
+    // bifurcation means (v_n < v_h).
     let case = paper_case("straight-no-aero");
-    let speed = linear(&case.name) - 8.0 * KMH;
+    let critical = linear(&case.name);
+    let below = critical - 8.0 * KMH;
     let mut small: State = [0.0; STATE_COUNT];
-    let mut large: State = [0.0; STATE_COUNT];
     for i in index::WHEELSET_Y {
         small[i] = 1e-4;
-        large[i] = 6e-3;
     }
-    let (rest, hunting) = rayon::join(
-        || settled_amplitude(&case, speed, &small),
-        || settled_amplitude(&case, speed, &large),
+    // The hunting motion: 40 s at 400 km/h reach the large flange-contact limit cycle, which
+    // is followed down in steps as the path following's downward sweep does.
+    let ((rest, _), (_, mut hunting_state)) = rayon::join(
+        || run(&case, below, &small, 24.0),
+        || run(&case, 400.0 * KMH, &small, 40.0),
     );
     assert!(
         rest < 2e-5,
         "0.1 mm disturbance at {:.1} km/h: {rest} m",
-        speed / KMH
+        below / KMH
     );
+    for step_kmh in [360.0, 320.0, 290.0, 270.0] {
+        hunting_state = run(&case, step_kmh * KMH, &hunting_state, 8.0).1;
+    }
+    let (hunting, _) = run(&case, below, &hunting_state, 24.0);
     assert!(
         hunting > 3e-3,
-        "6 mm disturbance at {:.1} km/h: {hunting} m",
-        speed / KMH
+        "the hunting motion continued at {:.1} km/h: {hunting} m",
+        below / KMH
     );
 }

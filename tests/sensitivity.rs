@@ -127,3 +127,16 @@ fn a_range_that_does_not_increase_is_refused_before_any_run() {
         "{error}"
     );
 }
+
+#[test]
+fn the_table_of_unknowns_in_the_docs_is_the_generated_one() {
+    let docs = std::fs::read_to_string("docs/sensitivity.md").unwrap();
+    let begin = "<!-- BEGIN UNKNOWNS TABLE -->\n";
+    let start = docs.find(begin).unwrap() + begin.len();
+    let end = docs.find("<!-- END UNKNOWNS TABLE -->").unwrap();
+    assert_eq!(
+        &docs[start..end],
+        railhunt::analysis::sensitivity::unknowns_markdown(),
+        "docs/sensitivity.md is stale: paste the output of `railhunt sensitivity --list`"
+    );
+}

@@ -157,8 +157,8 @@ impl MotionCriteria {
 #[serde(deny_unknown_fields, default)]
 pub struct PathFollowingSettings {
     /// Lowest and highest speed of the upward branch, m/s. Default 100–900 km/h: from well
-    /// below anything the paper reports to above the linear critical speed of the default pair
-    /// on straight track (≈ 770 km/h).
+    /// below anything the paper reports to above the linear critical speeds of the built-in
+    /// pairs on straight track (S1002/UIC60 1:40: ≈ 770 km/h).
     pub speed_range: (f64, f64),
     /// Speed step of both branches, m/s. Default 10 km/h: the hunting ranges of the default
     /// pair on the curve are only a few tens of km/h wide (the mode restabilises as the leading

@@ -55,8 +55,9 @@ pub fn unknowns() -> Vec<Unknown> {
             unit: "m",
             low: 1.351,
             high: 1.355,
-            reason: "1353 ± 2 mm: the tolerance of the back-to-back spacing of Chinese high-speed \
-                     wheelsets (TB/T 3270); the European 1360 mm is a pair of its own in `pairing`",
+            reason: "1353 ± 2 mm, of the order of the tolerances of back-to-back spacings in \
+                     manufacture and in service; the European 1360 mm is a pair of its own in \
+                     `railhunt pairing`",
         },
         Unknown {
             path: "wheelset_geometry.track_gauge",
@@ -64,8 +65,8 @@ pub fn unknowns() -> Vec<Unknown> {
             unit: "m",
             low: 1.433,
             high: 1.437,
-            reason: "1435 ± 2 mm: the gauge tolerance of new high-speed track (EN 13848-5 \
-                     alert limits are wider, −3/+7 mm, for track in service)",
+            reason: "1435 ± 2 mm, of the order of the gauge tolerance of new high-speed track \
+                     (track in service deviates further)",
         },
         Unknown {
             path: "contact.friction_coefficient",

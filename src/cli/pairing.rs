@@ -22,7 +22,8 @@ use super::Format;
 /// Arguments of `railhunt pairing`.
 #[derive(Debug, Clone, clap::Args)]
 #[command(
-    after_help = "Runs every built-in pair (S1002-UIC60-1in40, S1002-UIC60-1in20, \
+    after_help = "Runs every built-in pair (LMA-UIC60-1in40, LMA-UIC60-back-to-back-1360, \
+                  LMA-UIC60-gauge±2mm, S1002-UIC60-1in40, S1002-UIC60-1in20, \
                   R-UIC519-A/B/H/I-on-S-UIC519-A, S1002-UIC60-gauge±2mm, \
                   S1002-UIC60-flange-back±2mm) and the pairs of --pairs on straight track and \
                   on the paper's curve without aerodynamic load. Writes pairing.csv, \
@@ -49,7 +50,7 @@ pub struct PairingArgs {
 #[derive(Debug, Clone, clap::Args)]
 pub struct PairOption {
     /// Run the cases with this wheel–rail pair (a built-in pair or one of --pairs) instead of
-    /// the default S1002-UIC60-1in40.
+    /// the default LMA-UIC60-1in40.
     #[arg(long)]
     pub pair: Option<String>,
     /// A TOML file of more pairs (see `railhunt pairing --help`).
