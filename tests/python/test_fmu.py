@@ -331,8 +331,7 @@ def test_a_wrong_guid_or_missing_resources_refuse_instantiation(master, unzipped
     assert "does not match this binary's GUID" in master.last_message()
     wrong.freeLibrary()
 
-    for profile in (Path(unzipped_copy) / "resources" / "profiles").glob("*.pr?"):
-        profile.unlink()
+    (Path(unzipped_copy) / "resources" / "profiles" / "lma_analytic_sections.txt").unlink()
     damaged = master.slave(unzipped=unzipped_copy)
     with pytest.raises(Exception, match="Failed to instantiate"):
         damaged.instantiate(callbacks=master.callbacks)
