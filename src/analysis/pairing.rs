@@ -153,56 +153,62 @@ fn pair(
     }
 }
 
-/// Pairs of `profiles` with the gauge of `setup` changed by ±2 mm, named
-/// `{prefix}-gauge±2mm`.
+/// Two pairs of `profiles` with one dimension of `setup` changed by ∓2 mm: `{prefix}-{label}-2mm`
+/// and `{prefix}-{label}+2mm`, described as `{what}, {description} N mm`. `dimension` reads the
+/// dimension from a set-up and `changed` sets it.
+fn dimension_variants(
+    (prefix, label, what, description): (&str, &str, &str, &str),
+    profiles: &ProfilePair,
+    setup: ContactSetup,
+    dimension: fn(&ContactSetup) -> f64,
+    changed: fn(ContactSetup, f64) -> ContactSetup,
+) -> Vec<PairDefinition> {
+    [("-", -2e-3), ("+", 2e-3)]
+        .map(|(sign, delta)| {
+            let value = dimension(&setup) + delta;
+            pair(
+                &format!("{prefix}-{label}{sign}2mm"),
+                &format!("{what}, {description} {:.0} mm", value * 1e3),
+                profiles.clone(),
+                changed(setup, value),
+            )
+        })
+        .into()
+}
+
+/// [`dimension_variants`] of the track gauge.
 fn gauge_variants(
     prefix: &str,
     what: &str,
     profiles: &ProfilePair,
     setup: ContactSetup,
 ) -> Vec<PairDefinition> {
-    [("-", -2e-3), ("+", 2e-3)]
-        .map(|(sign, delta)| {
-            pair(
-                &format!("{prefix}-gauge{sign}2mm"),
-                &format!(
-                    "{what}, track gauge {:.0} mm",
-                    (setup.track_gauge + delta) * 1e3
-                ),
-                profiles.clone(),
-                ContactSetup {
-                    track_gauge: setup.track_gauge + delta,
-                    ..setup
-                },
-            )
-        })
-        .into()
+    dimension_variants(
+        (prefix, "gauge", what, "track gauge"),
+        profiles,
+        setup,
+        |s| s.track_gauge,
+        |s, track_gauge| ContactSetup { track_gauge, ..s },
+    )
 }
 
-/// Pairs of `profiles` with the flange-back spacing of `setup` changed by ±2 mm, named
-/// `{prefix}-flange-back±2mm`.
+/// [`dimension_variants`] of the flange-back spacing.
 fn flange_back_variants(
     prefix: &str,
     what: &str,
     profiles: &ProfilePair,
     setup: ContactSetup,
 ) -> Vec<PairDefinition> {
-    [("-", -2e-3), ("+", 2e-3)]
-        .map(|(sign, delta)| {
-            pair(
-                &format!("{prefix}-flange-back{sign}2mm"),
-                &format!(
-                    "{what}, flange-back spacing {:.0} mm",
-                    (setup.flange_back_spacing + delta) * 1e3
-                ),
-                profiles.clone(),
-                ContactSetup {
-                    flange_back_spacing: setup.flange_back_spacing + delta,
-                    ..setup
-                },
-            )
-        })
-        .into()
+    dimension_variants(
+        (prefix, "flange-back", what, "flange-back spacing"),
+        profiles,
+        setup,
+        |s| s.flange_back_spacing,
+        |s, flange_back_spacing| ContactSetup {
+            flange_back_spacing,
+            ..s
+        },
+    )
 }
 
 /// The built-in pairs (see the module documentation), the default pair first.
