@@ -189,12 +189,15 @@ fn an_output_folder_that_cannot_be_created_is_reported_before_the_computation() 
             out,
         ],
         vec!["pairing", "--out", out],
+        vec!["sensitivity", "--out", out],
         vec!["simulate", "--out", out],
     ] {
         let (ok, stderr) = railhunt(&args);
         assert!(!ok, "{args:?}");
         assert!(
-            stderr.contains("cannot create the output folder") && !stderr.contains("pairs on"),
+            stderr.contains("cannot create the output folder")
+                && !stderr.contains("pairs on")
+                && !stderr.contains("variants in"),
             "{args:?}: {stderr}"
         );
     }

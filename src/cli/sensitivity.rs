@@ -337,8 +337,7 @@ pub fn run(args: &SensitivityArgs) -> Result<(), String> {
     };
     let mut cases = select_cases(&args.case, &user)?;
     args.pair.apply(&mut cases)?;
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
+    super::check_output_dir(&args.out)?;
     let unknowns = unknowns();
     let settings = settings(args.linear_only);
     let total = cases.len() * (1 + 2 * unknowns.len());
@@ -364,6 +363,8 @@ pub fn run(args: &SensitivityArgs) -> Result<(), String> {
         clock.elapsed().as_secs_f64(),
         rayon::current_num_threads()
     );
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
     let rows = rows(&cases, &unknowns, &results);
     let csv = sensitivity_csv(&rows);
     let path = args.out.join("sensitivity.csv");
