@@ -7,6 +7,7 @@ The FMU is `target/fmu/RailVehicle.fmu` (written by `cargo run --release -p fmu-
 
 import os
 import shutil
+import struct
 import subprocess
 from pathlib import Path
 
@@ -120,3 +121,16 @@ def unzipped_copy(unzipped, tmp_path):
     copy = tmp_path / "copy"
     shutil.copytree(unzipped, copy)
     return str(copy)
+
+
+def elf_sections(path):
+    """The bytes of an ELF64 little-endian file and its section headers, each as the tuple
+    (sh_name, sh_type, sh_flags, sh_addr, sh_offset, sh_size, sh_link, sh_info, sh_addralign,
+    sh_entsize) of the ELF gABI section header."""
+    data = Path(path).read_bytes()
+    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "not ELF64 little-endian"
+    (section_offset,) = struct.unpack_from("<Q", data, 0x28)
+    entry_size, count = struct.unpack_from("<HH", data, 0x3A)
+    sections = [struct.unpack_from("<IIQQQQIIQQ", data, section_offset + k * entry_size)
+                for k in range(count)]
+    return data, sections

@@ -23,6 +23,8 @@ from fmpy.fmi2 import fmi2Discard, fmi2Error, fmi2LastSuccessfulTime, fmi2Termin
 from fmpy.simulation import Input
 from fmpy.validation import validate_fmu
 
+from conftest import elf_sections
+
 OUTPUTS = [f"wheelset[{i}].{c}" for i in range(1, 5) for c in ("y", "psi", "y_dot", "psi_dot")]
 LOCALS = ["frame[1].y", "carbody.y", "carbody.s", "wheelset[1].left.derailment_quotient",
           "wheelset[1].right.vertical_force", "aero.side_force"]
@@ -96,12 +98,7 @@ def defined_dynamic_symbols(path):
     """The defined global and weak symbols of the dynamic symbol table of an ELF64
     little-endian shared object: what `nm -D --defined-only` lists (ELF gABI, section header
     and symbol table layouts)."""
-    data = Path(path).read_bytes()
-    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "not ELF64 little-endian"
-    (section_offset,) = struct.unpack_from("<Q", data, 0x28)
-    entry_size, count = struct.unpack_from("<HH", data, 0x3A)
-    sections = [struct.unpack_from("<IIQQQQIIQQ", data, section_offset + k * entry_size)
-                for k in range(count)]
+    data, sections = elf_sections(path)
     names = set()
     for _, kind, _, _, offset, size, link, _, _, symbol_size in sections:
         if kind != 11:  # SHT_DYNSYM

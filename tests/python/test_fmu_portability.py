@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 from fmpy.fmi1 import FMICallException
 
-from conftest import FMU_PATH, ROOT
+from conftest import FMU_PATH, ROOT, elf_sections
 
 #: The glibc baseline of the packaged binary (manylinux2014).
 GLIBC_BASELINE = (2, 17)
@@ -35,12 +35,7 @@ def version_needs(path):
     shared object: the symbol versions it needs from each library, what `objdump -T` shows in
     its version column (ELF gABI section headers; LSB Core, Symbol Versioning: Elf64_Verneed
     and Elf64_Vernaux)."""
-    data = Path(path).read_bytes()
-    assert data[:4] == b"\x7fELF" and data[4] == 2 and data[5] == 1, "not ELF64 little-endian"
-    (section_offset,) = struct.unpack_from("<Q", data, 0x28)
-    entry_size, count = struct.unpack_from("<HH", data, 0x3A)
-    sections = [struct.unpack_from("<IIQQQQIIQQ", data, section_offset + k * entry_size)
-                for k in range(count)]
+    data, sections = elf_sections(path)
 
     def text(start):
         return data[start:data.index(b"\0", start)].decode()
