@@ -4,6 +4,7 @@
 //! cargo build --release --example profile_rhs
 //! target/release/examples/profile_rhs state /tmp/cycle.json        # the bench's limit-cycle state
 //! valgrind --tool=callgrind target/release/examples/profile_rhs rhs /tmp/cycle.json 2000
+//! valgrind --tool=callgrind target/release/examples/profile_rhs rhs-irregular /tmp/cycle.json 2000
 //! perf record -g target/release/examples/profile_rhs rhs /tmp/cycle.json 2000000
 //! ```
 //!
@@ -11,6 +12,8 @@
 //! `rhs_ns` (30 s simulated) and writes the state as JSON (exact: every number round-trips).
 //! `rhs` reads it and evaluates the right-hand side COUNT times there, so that the profile of
 //! the RHS is not mixed with the set-up; the instruction count per call is repeatable.
+//! `rhs-irregular` does the same on rails that move by micrometres (`railhunt bench`'s
+//! `rhs_irregular_ns`), so that the cost of the irregularity can be counted.
 
 use std::hint::black_box;
 use std::process::ExitCode;
@@ -21,14 +24,14 @@ use railhunt::vehicle::state::{State, STATE_COUNT};
 const MAX_COUNT: u64 = 100_000_000;
 
 fn run(arguments: &[String]) -> Result<(), String> {
-    let usage = "usage: profile_rhs state FILE | profile_rhs rhs FILE COUNT";
+    let usage = "usage: profile_rhs state FILE | profile_rhs rhs|rhs-irregular FILE COUNT";
     match arguments {
         [mode, file] if mode == "state" => {
             let (_, _, state) = railhunt::cli::limit_cycle()?;
             let text = serde_json::to_string(&state.to_vec()).map_err(|e| e.to_string())?;
             std::fs::write(file, text).map_err(|e| format!("cannot write {file}: {e}"))
         }
-        [mode, file, count] if mode == "rhs" => {
+        [mode, file, count] if mode == "rhs" || mode == "rhs-irregular" => {
             let count: u64 = count
                 .parse()
                 .ok()
@@ -41,6 +44,11 @@ fn run(arguments: &[String]) -> Result<(), String> {
                 .try_into()
                 .map_err(|_| format!("{file} must hold {STATE_COUNT} numbers"))?;
             let (model, inputs) = railhunt::cli::limit_cycle_model()?;
+            let model = if mode == "rhs-irregular" {
+                railhunt::cli::micrometre_rails(&model)?
+            } else {
+                model.as_ref().clone()
+            };
             let mut derivative = [0.0; STATE_COUNT];
             for _ in 0..count {
                 model

@@ -308,6 +308,25 @@ pub fn limit_cycle_model() -> Result<(Arc<VehicleModel>, Inputs), String> {
     Ok((model, Inputs::steady(LIMIT_CYCLE_SPEED_KMH / 3.6, 0.0)))
 }
 
+/// `model` on rails that move by micrometres: all four components, every wheelset on its own
+/// rails, the two wheels of a wheelset at different positions, so that every step of the
+/// irregular track's right-hand side runs; sampled every 0.25 m over the 3.5 km in which
+/// [`limit_cycle`]'s distance lies, so that the contact is that of the limit cycle to within
+/// micrometres. What the bench and the profiling harness measure the irregularity's cost on.
+pub fn micrometre_rails(model: &VehicleModel) -> Result<VehicleModel, String> {
+    let distances: Vec<f64> = (0..=14_000).map(|k| k as f64 * 0.25).collect();
+    let wave = |wavelength: f64| -> Vec<f64> {
+        distances
+            .iter()
+            .map(|s| 1e-6 * (std::f64::consts::TAU * s / wavelength).sin())
+            .collect()
+    };
+    let rails =
+        Irregularity::from_samples(&distances, [wave(37.0), wave(23.0), wave(41.0), wave(17.0)])?;
+    let irregularity = TrackIrregularity::new(rails, 0.0)?;
+    Ok(model.clone().with_irregularity(irregularity))
+}
+
 /// The state on which the dynamics are measured: the default model at
 /// `LIMIT_CYCLE_SPEED_KMH` on the paper's curve, after the disturbance has grown into the motion
 /// the vehicle settles on (a limit cycle above the critical speed). Also the state of the
@@ -345,22 +364,8 @@ fn bench_dynamics() -> Result<DynamicsFigures, String> {
         let _ = black_box(model.derivatives(0.0, black_box(&x), &inputs, &mut derivative));
     });
 
-    // What the irregularity machinery costs at the same state: the same model on rails that
-    // move by micrometres (all four components, every wheelset on its own rails, the two
-    // wheels of a wheelset at different positions, so that every extra step runs), sampled
-    // every 0.25 m over the 3.5 km the limit cycle's distance lies in; the contact is that of
-    // the limit cycle to within micrometres.
-    let distances: Vec<f64> = (0..=14_000).map(|k| k as f64 * 0.25).collect();
-    let wave = |wavelength: f64| -> Vec<f64> {
-        distances
-            .iter()
-            .map(|s| 1e-6 * (std::f64::consts::TAU * s / wavelength).sin())
-            .collect()
-    };
-    let rails =
-        Irregularity::from_samples(&distances, [wave(37.0), wave(23.0), wave(41.0), wave(17.0)])?;
-    let irregularity = TrackIrregularity::new(rails, 0.0)?;
-    let irregular = VehicleModel::clone(&model).with_irregularity(irregularity);
+    // What the irregularity machinery costs at the same state.
+    let irregular = micrometre_rails(&model)?;
     let irregular_state = cycle;
     irregular
         .derivatives(0.0, &irregular_state, &inputs, &mut derivative)

@@ -15,7 +15,7 @@ mod sweep;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
-pub use bench::{limit_cycle, limit_cycle_model, BenchArgs};
+pub use bench::{limit_cycle, limit_cycle_model, micrometre_rails, BenchArgs};
 pub use contact::{ConicityArgs, ContactArgs, PairArgs};
 use output::check_output_dir;
 pub use output::{Format, OutputArgs};

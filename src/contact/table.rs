@@ -199,25 +199,16 @@ pub struct ContactLookup {
     pub height_derivatives: [f64; 2],
 }
 
-/// One wheel's side of the contact state at a lateral displacement, with the wheelset's roll
-/// and axle height there (for a wheel that meets its rail at its own relative position).
+/// The two wheels' contacts when each meets its rail at its own lateral displacement, with the
+/// height of each axle end there ([`ContactTable::lookup_wheels`]).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct SideLookup {
-    /// The wheel's contact.
-    pub side: SideContact,
-    /// φ_w and its first two derivatives in y_w.
-    pub roll: [f64; 3],
-    /// The axle height and its first two derivatives in y_w.
-    pub axle_height: [f64; 3],
-}
-
-/// Left or right wheel of a [`ContactTable::lookup_side`].
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Wheel {
-    /// The left wheel (+y side).
-    Left,
-    /// The right wheel.
-    Right,
+pub struct WheelsLookup {
+    /// The left and the right wheel's contact, each at its own displacement.
+    pub sides: [SideContact; 2],
+    /// The height of the left and the right axle end, `e_σ = H + σ·a·φ_w` (H the axle height,
+    /// φ_w the roll, a the end's lateral arm, σ = +1 left, −1 right), each at its own wheel's
+    /// displacement, with its first and second derivatives in that displacement: m, 1, 1/m.
+    pub ends: [[f64; 3]; 2],
 }
 
 /// The tabulated, spline-interpolated contact functions of one wheelset.
@@ -361,13 +352,18 @@ impl ContactTable {
         self.equations.lookup(y)
     }
 
-    /// One wheel's contact at lateral displacement `y` (m) with the roll and axle height there,
-    /// of the functions of the equations of motion: half the work of [`ContactTable::lookup`]
-    /// when the two wheels meet their rails at different positions. Outside the table an
-    /// error.
+    /// The left wheel's contact at lateral displacement `displacements[0]` and the right
+    /// wheel's at `displacements[1]` (m), with the heights of the axle ends at the arm `arm`
+    /// (m) from the centre, of the functions of the equations of motion: for a wheelset whose
+    /// wheels meet their rails at different relative positions. Outside the table an error for
+    /// the first wheel outside it.
     #[inline]
-    pub fn lookup_side(&self, y: f64, wheel: Wheel) -> Result<SideLookup, OutOfTable> {
-        self.equations.lookup_side(y, wheel)
+    pub fn lookup_wheels(
+        &self,
+        displacements: [f64; 2],
+        arm: f64,
+    ) -> Result<WheelsLookup, OutOfTable> {
+        self.equations.lookup_wheels(displacements, arm)
     }
 
     /// Interpolated rigid contact state at lateral displacement `y` (m); outside the table an
@@ -743,39 +739,37 @@ impl Functions {
         Ok((interval, y - self.knots[interval]))
     }
 
-    /// One wheel's side at `y` (m) with the roll and axle height; outside the table an error.
+    /// Each wheel at its own displacement with its axle end's height (see
+    /// [`ContactTable::lookup_wheels`]). The end's polynomial is combined from the roll's and
+    /// the axle height's on the interval, so that it is one evaluation, not two.
     #[inline]
-    fn lookup_side(&self, y: f64, wheel: Wheel) -> Result<SideLookup, OutOfTable> {
-        let (interval, t) = self.locate(y)?;
-        let row = &self.coefficients[interval];
-        let value = |channel: usize| {
-            let [c0, c1, c2, c3] = row[channel];
-            c0 + t * (c1 + t * (c2 + t * c3))
-        };
-        let with_derivatives = |channel: usize| {
-            let [c0, c1, c2, c3] = row[channel];
-            [
+    fn lookup_wheels(&self, displacements: [f64; 2], arm: f64) -> Result<WheelsLookup, OutOfTable> {
+        let mut wheels = WheelsLookup::default();
+        for (k, (base, sigma)) in [(LEFT, 1.0), (RIGHT, -1.0)].into_iter().enumerate() {
+            let (interval, t) = self.locate(displacements[k])?;
+            let row = &self.coefficients[interval];
+            let value = |channel: usize| {
+                let [c0, c1, c2, c3] = row[channel];
+                c0 + t * (c1 + t * (c2 + t * c3))
+            };
+            let end_arm = sigma * arm;
+            let [c0, c1, c2, c3] =
+                std::array::from_fn(|power| row[AXLE_HEIGHT][power] + end_arm * row[ROLL][power]);
+            wheels.ends[k] = [
                 c0 + t * (c1 + t * (c2 + t * c3)),
                 c1 + t * (2.0 * c2 + 3.0 * t * c3),
                 2.0 * c2 + 6.0 * t * c3,
-            ]
-        };
-        let base = match wheel {
-            Wheel::Left => LEFT,
-            Wheel::Right => RIGHT,
-        };
-        Ok(SideLookup {
-            side: SideContact {
+            ];
+            wheels.sides[k] = SideContact {
                 rolling_radius: value(base + RADIUS),
                 contact_angle: value(base + ANGLE),
                 wheel_position: value(base + WHEEL_POSITION),
                 rail_position: value(base + RAIL_POSITION),
                 wheel_curvature: value(base + WHEEL_CURVATURE),
                 rail_curvature: value(base + RAIL_CURVATURE),
-            },
-            roll: with_derivatives(ROLL),
-            axle_height: with_derivatives(AXLE_HEIGHT),
-        })
+            };
+        }
+        Ok(wheels)
     }
 
     /// Interpolated contact state at `y` (m); outside the table an error.

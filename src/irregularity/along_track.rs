@@ -101,50 +101,61 @@ impl TrackIrregularity {
         self.fade_in
     }
 
-    /// The rails at distance `distance` (m) for a wheelset passing at `speed` (m/s) with the
-    /// acceleration `speed_rate` (m/s²); the design track before a faded-in irregularity, an
-    /// error outside it otherwise.
-    pub fn rails_at(
-        &self,
-        distance: f64,
-        speed: f64,
-        speed_rate: f64,
-    ) -> Result<RailMotion, String> {
-        if self.fade_in > 0.0 && distance < self.irregularity.range().0 {
-            return Ok(RailMotion::default());
-        }
-        let (values, slopes, curvatures) =
-            self.irregularity.components_with_curvature_at(distance)?;
-        let (weight, weight_slope, weight_curvature) = self.fade_weight(distance);
-        let mut position = [0.0; 4];
-        let mut velocity = [0.0; 4];
-        let mut acceleration = [0.0; 4];
-        for k in 0..4 {
-            let value = weight * values[k];
-            let slope = weight * slopes[k] + weight_slope * values[k];
-            let curvature = weight * curvatures[k]
-                + 2.0 * weight_slope * slopes[k]
-                + weight_curvature * values[k];
-            position[k] = value;
-            velocity[k] = speed * slope;
-            acceleration[k] = speed * speed * curvature + speed_rate * slope;
-        }
-        Ok(RailMotion {
-            position: RailDisplacements::of_components(position),
-            velocity: RailDisplacements::of_components(velocity),
-            acceleration: RailDisplacements::of_components(acceleration),
-        })
+    /// Whether the rails are defined at `distance` (m): inside the irregularity, or before it
+    /// when it fades in (the design track there).
+    #[inline]
+    pub fn covers(&self, distance: f64) -> bool {
+        self.irregularity.covers(distance)
+            || (self.fade_in > 0.0 && distance < self.irregularity.range().0)
     }
 
-    /// The fade-in weight w and its first two derivatives along the track at `distance`.
-    fn fade_weight(&self, distance: f64) -> (f64, f64, f64) {
+    /// The rails at distance `distance` (m) for a wheelset passing at `speed` (m/s) with the
+    /// acceleration `speed_rate` (m/s²); the design track before a faded-in irregularity,
+    /// `None` outside it otherwise.
+    pub fn rails_at(&self, distance: f64, speed: f64, speed_rate: f64) -> Option<RailMotion> {
+        self.covers(distance)
+            .then(|| self.rails_within(distance, speed, speed_rate))
+    }
+
+    /// As [`TrackIrregularity::rails_at`] at a distance that the caller has checked with
+    /// [`TrackIrregularity::covers`] (the right-hand side's path, which moves no `Option`).
+    #[inline]
+    pub(crate) fn rails_within(&self, distance: f64, speed: f64, speed_rate: f64) -> RailMotion {
+        if distance < self.irregularity.range().0 {
+            return RailMotion::ZERO;
+        }
+        let [mut position, mut slope, mut curvature] =
+            self.irregularity.rails_with_derivatives_within(distance);
+        if let Some((weight, weight_slope, weight_curvature)) = self.fade_weight(distance) {
+            for k in 0..4 {
+                curvature[k] = weight * curvature[k]
+                    + 2.0 * weight_slope * slope[k]
+                    + weight_curvature * position[k];
+                slope[k] = weight * slope[k] + weight_slope * position[k];
+                position[k] *= weight;
+            }
+        }
+        let squared = speed * speed;
+        RailMotion {
+            position: RailDisplacements::from_rails(position),
+            velocity: RailDisplacements::from_rails(slope.map(|slope| speed * slope)),
+            acceleration: RailDisplacements::from_rails(std::array::from_fn(|k| {
+                squared * curvature[k] + speed_rate * slope[k]
+            })),
+        }
+    }
+
+    /// The fade-in weight w and its first two derivatives along the track at `distance`;
+    /// `None` where the irregularity is at its full size (w = 1).
+    #[inline]
+    fn fade_weight(&self, distance: f64) -> Option<(f64, f64, f64)> {
         let into = distance - self.irregularity.range().0;
         if self.fade_in == 0.0 || into >= self.fade_in {
-            return (1.0, 0.0, 0.0);
+            return None;
         }
         let rate = std::f64::consts::PI / self.fade_in;
         let (sin, cos) = (rate * into).sin_cos();
-        (0.5 * (1.0 - cos), 0.5 * rate * sin, 0.5 * rate * rate * cos)
+        Some((0.5 * (1.0 - cos), 0.5 * rate * sin, 0.5 * rate * rate * cos))
     }
 }
 
@@ -204,7 +215,7 @@ mod tests {
         assert!(start.is_zero(), "{start:?}");
         assert!(track.rails_at(-12.0, 70.0, 0.0).unwrap().is_zero());
         let abrupt = TrackIrregularity::new(raw.clone(), 0.0).unwrap();
-        assert!(abrupt.rails_at(-12.0, 70.0, 0.0).is_err());
+        assert!(abrupt.rails_at(-12.0, 70.0, 0.0).is_none());
         let after = track.rails_at(35.0, 70.0, 0.0).unwrap();
         let (values, _) = raw.components_at(35.0).unwrap();
         assert_eq!(after.position.left_lateral, values[0]);

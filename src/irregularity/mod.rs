@@ -57,6 +57,30 @@ impl RailDisplacements {
         }
     }
 
+    /// The displacements `[y_L, z_L, y_R, z_R]`.
+    #[inline]
+    pub fn from_rails(
+        [left_lateral, left_vertical, right_lateral, right_vertical]: [f64; 4],
+    ) -> Self {
+        RailDisplacements {
+            left_lateral,
+            left_vertical,
+            right_lateral,
+            right_vertical,
+        }
+    }
+
+    /// `[y_L, z_L, y_R, z_R]`.
+    #[inline]
+    pub fn to_rails(&self) -> [f64; 4] {
+        [
+            self.left_lateral,
+            self.left_vertical,
+            self.right_lateral,
+            self.right_vertical,
+        ]
+    }
+
     /// The rails of the four components `[alignment, level, cross level, gauge]` (each a value
     /// or a derivative, the map is linear).
     pub fn of_components([alignment, level, cross_level, gauge]: [f64; 4]) -> Self {
@@ -73,16 +97,29 @@ impl RailDisplacements {
 /// (m, m/m, 1/m), each in [`Component::ALL`] order.
 pub type ComponentsAt = ([f64; 4], [f64; 4], [f64; 4]);
 
+/// The four rails on one interval between samples: the interval's first distance and the
+/// rails' cubic polynomials in the distance from it, `[y_L, z_L, y_R, z_R]`, each
+/// `[c0, c1, c2, c3]` (together, so that a look-up reads one record).
+#[derive(Debug, Clone, Copy)]
+struct RailInterval {
+    start: f64,
+    polynomials: [[f64; 4]; 4],
+}
+
 /// The irregularity of a stretch of track: the four components interpolated along the distance.
 #[derive(Debug, Clone)]
 pub struct Irregularity {
     components: [CubicSpline; 4],
+    /// The rails' polynomials on each interval, combined once from the components' (the map
+    /// of [`RailDisplacements::of_components`] is linear), so that the right-hand side
+    /// evaluates four polynomials per wheelset and converts nothing.
+    rails: Vec<RailInterval>,
     start: f64,
     end: f64,
-    /// The sample spacing when the samples are evenly spaced (synthetic tracks and most
-    /// recordings): the interval of a distance is then found in one division instead of a
-    /// binary search over thousands of samples, in every right-hand side.
-    even_spacing: Option<f64>,
+    /// The inverse of the sample spacing when the samples are evenly spaced (synthetic tracks
+    /// and most recordings): the interval of a distance is then found by one multiplication
+    /// instead of a binary search over thousands of samples, in every right-hand side.
+    even_spacing_inverse: Option<f64>,
 }
 
 impl Irregularity {
@@ -107,11 +144,36 @@ impl Irregularity {
         let even = distances
             .windows(2)
             .all(|pair| ((pair[1] - pair[0]) - spacing).abs() <= 1e-9 * spacing);
+        let rails = (0..intervals)
+            .map(|interval| {
+                let [alignment, level, cross_level, gauge] = components
+                    .each_ref()
+                    .map(|spline| spline.coefficients()[interval]);
+                let mut polynomials = [[0.0; 4]; 4];
+                for power in 0..4 {
+                    let rails = RailDisplacements::of_components([
+                        alignment[power],
+                        level[power],
+                        cross_level[power],
+                        gauge[power],
+                    ])
+                    .to_rails();
+                    for (polynomial, value) in polynomials.iter_mut().zip(rails) {
+                        polynomial[power] = value;
+                    }
+                }
+                RailInterval {
+                    start: distances[interval],
+                    polynomials,
+                }
+            })
+            .collect();
         Ok(Irregularity {
             components,
+            rails,
             start,
             end,
-            even_spacing: even.then_some(spacing),
+            even_spacing_inverse: even.then_some(1.0 / spacing),
         })
     }
 
@@ -130,36 +192,76 @@ impl Irregularity {
     /// The four components at distance `s` with their first and second derivatives along the
     /// track, or an error when `s` lies outside [`Irregularity::range`].
     pub fn components_with_curvature_at(&self, s: f64) -> Result<ComponentsAt, String> {
-        if !(s >= self.start && s <= self.end) {
-            return Err(format!(
-                "distance {s} m lies outside the irregularity, which covers {} to {} m",
-                self.start, self.end
-            ));
+        if !self.covers(s) {
+            return Err(self.outside(s));
         }
         let mut values = [0.0; 4];
         let mut slopes = [0.0; 4];
         let mut curvatures = [0.0; 4];
-        // The four components share their knots: one search finds the interval of all.
-        let interval = match self.even_spacing {
-            Some(spacing) => {
-                let last = self.components[0].knots().len() - 2;
-                (((s - self.start) / spacing) as usize).min(last)
-            }
-            None => self.components[0].interval(s),
-        };
+        let interval = self.interval(s);
         for (k, spline) in self.components.iter().enumerate() {
             [values[k], slopes[k], curvatures[k]] = spline.evaluate_in(interval, s);
         }
         Ok((values, slopes, curvatures))
     }
 
+    /// The interval of the samples that holds `s` (in range). The four components share their
+    /// knots: one search finds the interval of all.
+    #[inline]
+    fn interval(&self, s: f64) -> usize {
+        match self.even_spacing_inverse {
+            Some(inverse) => (((s - self.start) * inverse) as usize).min(self.rails.len() - 1),
+            None => self.components[0].interval(s),
+        }
+    }
+
+    /// Whether `s` (m) lies in [`Irregularity::range`].
+    #[inline]
+    pub fn covers(&self, s: f64) -> bool {
+        s >= self.start && s <= self.end
+    }
+
+    /// The rails at distance `s` with their first and second derivatives along the track
+    /// (`[position, slope, curvature]`: m, m/m, 1/m), or `None` outside
+    /// [`Irregularity::range`].
+    pub fn rails_with_derivatives_at(&self, s: f64) -> Option<[RailDisplacements; 3]> {
+        self.covers(s).then(|| {
+            self.rails_with_derivatives_within(s)
+                .map(RailDisplacements::from_rails)
+        })
+    }
+
+    /// As [`Irregularity::rails_with_derivatives_at`] for a distance that the caller has
+    /// checked to lie in the range (outside it the end polynomials would extend), each as
+    /// `[y_L, z_L, y_R, z_R]`: what the right-hand side evaluates at each wheelset, without
+    /// moving the result through an `Option`.
+    #[inline]
+    pub(crate) fn rails_with_derivatives_within(&self, s: f64) -> [[f64; 4]; 3] {
+        let interval = &self.rails[self.interval(s)];
+        let t = s - interval.start;
+        let mut rails = [[0.0; 4]; 3];
+        for (rail, &[c0, c1, c2, c3]) in interval.polynomials.iter().enumerate() {
+            rails[0][rail] = c0 + t * (c1 + t * (c2 + t * c3));
+            rails[1][rail] = c1 + t * (2.0 * c2 + 3.0 * t * c3);
+            rails[2][rail] = 2.0 * c2 + 6.0 * t * c3;
+        }
+        rails
+    }
+
     /// The rail displacements at distance `s` and their derivatives along the track.
     pub fn rails_at(&self, s: f64) -> Result<(RailDisplacements, RailDisplacements), String> {
-        let (values, slopes) = self.components_at(s)?;
-        Ok((
-            RailDisplacements::of_components(values),
-            RailDisplacements::of_components(slopes),
-        ))
+        let [positions, slopes, _] = self
+            .rails_with_derivatives_at(s)
+            .ok_or_else(|| self.outside(s))?;
+        Ok((positions, slopes))
+    }
+
+    /// The error for a distance `s` outside the irregularity.
+    fn outside(&self, s: f64) -> String {
+        format!(
+            "distance {s} m lies outside the irregularity, which covers {} to {} m",
+            self.start, self.end
+        )
     }
 
     /// A synthetic irregularity of `length` m from `spectrum` with `seed`, sampled every
@@ -230,11 +332,11 @@ mod tests {
         let wave: Vec<f64> = distances.iter().map(|s| (0.37 * s).sin() * 1e-3).collect();
         let values: [Vec<f64>; 4] = std::array::from_fn(|_| wave.clone());
         let even = Irregularity::from_samples(&distances, values.clone()).unwrap();
-        assert_eq!(even.even_spacing, Some(0.25));
+        assert_eq!(even.even_spacing_inverse, Some(4.0));
         let mut uneven_distances = distances.clone();
         uneven_distances[200] += 0.01;
         let uneven = Irregularity::from_samples(&uneven_distances, values).unwrap();
-        assert_eq!(uneven.even_spacing, None);
+        assert_eq!(uneven.even_spacing_inverse, None);
         for k in 0..=1000 {
             let s = 10.0 + 100.0 * k as f64 / 1000.0;
             let (values, slopes, curvatures) = even.components_with_curvature_at(s).unwrap();
@@ -242,6 +344,47 @@ mod tests {
             assert!((values[0] - value).abs() <= 1e-15, "{s}");
             assert!((slopes[0] - slope).abs() <= 1e-13, "{s}");
             assert!((curvatures[0] - curvature).abs() <= 1e-11, "{s}");
+        }
+    }
+
+    #[test]
+    fn the_rails_polynomials_are_the_components_combined() {
+        let distances: Vec<f64> = (0..=300).map(|k| 5.0 + k as f64 * 0.5).collect();
+        let wave =
+            |rate: f64| -> Vec<f64> { distances.iter().map(|s| (rate * s).sin() * 1e-3).collect() };
+        let values = [wave(0.31), wave(0.17), wave(0.53), wave(0.07)];
+        let even = Irregularity::from_samples(&distances, values.clone()).unwrap();
+        let mut uneven_distances = distances.clone();
+        uneven_distances[100] += 0.05;
+        let uneven = Irregularity::from_samples(&uneven_distances, values).unwrap();
+        for track in [&even, &uneven] {
+            for k in 0..=997 {
+                let s = 5.0 + 150.0 * k as f64 / 997.0;
+                let (values, slopes, curvatures) = track.components_with_curvature_at(s).unwrap();
+                let rails = track.rails_with_derivatives_at(s).unwrap();
+                for (derivative, (components, scale)) in
+                    [(values, 1e-3), (slopes, 1e-3), (curvatures, 1e-3)]
+                        .into_iter()
+                        .enumerate()
+                {
+                    let expected = RailDisplacements::of_components(components);
+                    let got = rails[derivative];
+                    for (a, b) in [
+                        (got.left_lateral, expected.left_lateral),
+                        (got.left_vertical, expected.left_vertical),
+                        (got.right_lateral, expected.right_lateral),
+                        (got.right_vertical, expected.right_vertical),
+                    ] {
+                        assert!(
+                            (a - b).abs() <= 1e-12 * scale,
+                            "{s} m, {derivative}: {a} {b}"
+                        );
+                    }
+                }
+            }
+            assert!(track.rails_with_derivatives_at(4.99).is_none());
+            assert!(track.rails_with_derivatives_at(155.01).is_none());
+            assert!(track.rails_with_derivatives_at(f64::NAN).is_none());
         }
     }
 

@@ -527,37 +527,37 @@ impl VehicleModel {
     }
 
     /// The rails under the four wheelsets at the state's distance `distance`: the
-    /// irregularity's plus the inputs'.
+    /// irregularity's plus the inputs', written into `rails` (in place: the right-hand side
+    /// moves no more than it must).
+    #[inline]
     fn rails_at(
         &self,
         time: f64,
         distance: f64,
         inputs: &Inputs,
-    ) -> Result<[RailMotion; 4], ModelFailure> {
-        let mut rails = inputs.rails.unwrap_or([RailMotion::ZERO; 4]);
+        rails: &mut [RailMotion; 4],
+    ) -> Result<(), ModelFailure> {
         let Some(irregularity) = &self.irregularity else {
-            return Ok(rails);
+            *rails = inputs.rails.unwrap_or([RailMotion::ZERO; 4]);
+            return Ok(());
         };
-        for (i, (rail, at)) in rails
-            .iter_mut()
-            .zip(self.irregularity_distances(distance))
-            .enumerate()
-        {
-            let track = irregularity
-                .rails_at(at, inputs.speed, inputs.speed_rate)
-                .map_err(|_| ModelFailure::OutsideIrregularity {
+        let distances = self.irregularity_distances(distance);
+        for (i, (rail, &at)) in rails.iter_mut().zip(&distances).enumerate() {
+            if !irregularity.covers(at) {
+                return Err(ModelFailure::OutsideIrregularity {
                     time,
                     wheelset: i + 1,
                     distance: at,
                     range: irregularity.irregularity().range(),
-                })?;
-            *rail = if inputs.rails.is_some() {
-                track.plus(rail)
-            } else {
-                track
+                });
+            }
+            let track = irregularity.rails_within(at, inputs.speed, inputs.speed_rate);
+            *rail = match &inputs.rails {
+                Some(inputs) => track.plus(&inputs[i]),
+                None => track,
             };
         }
-        Ok(rails)
+        Ok(())
     }
 
     /// The vehicle parameters.
@@ -653,7 +653,9 @@ impl VehicleModel {
             ..Diagnostics::default()
         };
         let rails = if self.has_rails(inputs) {
-            Some(self.rails_at(time, state[index::DISTANCE], inputs)?)
+            let mut rails = [RailMotion::ZERO; 4];
+            self.rails_at(time, state[index::DISTANCE], inputs, &mut rails)?;
+            Some(rails)
         } else {
             None
         };
@@ -823,13 +825,13 @@ impl VehicleModel {
     ) -> Result<AeroLoads, ModelFailure> {
         Self::check_inputs(time, state, inputs)?;
         let track = self.body_track(state[index::DISTANCE], inputs.speed, inputs.speed_rate);
-        let rails_on_track;
-        let rails = if self.has_rails(inputs) {
-            rails_on_track = self.rails_at(time, state[index::DISTANCE], inputs)?;
-            Some(&rails_on_track)
-        } else {
-            None
-        };
+        // Filled only off the design track, so that the design track's path writes no rails.
+        let mut rails_on_track = None;
+        if self.has_rails(inputs) {
+            let rails = rails_on_track.insert([RailMotion::ZERO; 4]);
+            self.rails_at(time, state[index::DISTANCE], inputs, rails)?;
+        }
+        let rails = rails_on_track.as_ref();
         let at = EvaluationPoint {
             time,
             state,
@@ -876,8 +878,8 @@ impl VehicleModel {
             // a zero irregularity gives the design track's results bit for bit.
             match at.rails.map(|rails| &rails[i]) {
                 Some(rails) if !rails.is_zero() => {
-                    *on_rails =
-                        rails::lookup_on_rails(&self.contact, y, y_rate, rails).map_err(outside)?;
+                    rails::lookup_on_rails(&self.contact, y, y_rate, rails, on_rails)
+                        .map_err(outside)?;
                 }
                 // Field by field: the design track's path moves no more than the lookup (the
                 // kinematics are already zero).

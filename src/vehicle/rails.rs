@@ -31,7 +31,7 @@
 use super::wheel_rail::{CreepLaw, InvalidSample, WheelRailContact};
 use super::wheelset::RailKinematics;
 use crate::contact::solution::WheelsetContact;
-use crate::contact::table::{ContactLookup, OutOfTable, SideLookup, Wheel};
+use crate::contact::table::{ContactLookup, OutOfTable};
 use crate::irregularity::along_track::RailMotion;
 
 /// The contact of a wheelset on displaced rails.
@@ -48,33 +48,23 @@ pub(crate) struct ContactOnRails {
 }
 
 /// The contact of the wheelset at lateral displacement `y` moving at `y_rate` on the rails
-/// `rails` (see the module documentation); outside the table an error for the wheel that left
-/// it (its relative position).
+/// `rails` (see the module documentation), written into `on_rails`; outside the table an
+/// error for the wheel that left it (its relative position).
+#[inline]
 pub(crate) fn lookup_on_rails(
     contact: &WheelRailContact,
     y: f64,
     y_rate: f64,
     rails: &RailMotion,
-) -> Result<ContactOnRails, OutOfTable> {
+    on_rails: &mut ContactOnRails,
+) -> Result<(), OutOfTable> {
     let (position, velocity, acceleration) =
         (&rails.position, &rails.velocity, &rails.acceleration);
     let relative = [y - position.left_lateral, y - position.right_lateral];
-    let left = contact.lookup_side(relative[0], Wheel::Left)?;
-    let right = contact.lookup_side(relative[1], Wheel::Right)?;
-    let half_span = contact.tape_circle_lateral();
-    let inverse_span = 0.5 / half_span;
-    // Height of an axle end and its first two derivatives in its wheel's relative position.
-    let end = |lookup: &SideLookup, sigma: f64| {
-        let arm = sigma * half_span;
-        let (height, roll) = (&lookup.axle_height, &lookup.roll);
-        [
-            height[0] + arm * roll[0],
-            height[1] + arm * roll[1],
-            height[2] + arm * roll[2],
-        ]
-    };
-    let [left_end, left_slope, left_curvature] = end(&left, 1.0);
-    let [right_end, right_slope, right_curvature] = end(&right, -1.0);
+    let wheels = contact.lookup_wheels(relative)?;
+    let inverse_span = contact.inverse_tape_circle_span();
+    let [[left_end, left_slope, left_curvature], [right_end, right_slope, right_curvature]] =
+        wheels.ends;
     let rate = [
         y_rate - velocity.left_lateral,
         y_rate - velocity.right_lateral,
@@ -87,35 +77,36 @@ pub(crate) fn lookup_on_rails(
     let left_rate = -left_slope * velocity.left_lateral;
     let right_rate = -right_slope * velocity.right_lateral;
 
-    let lookup = ContactLookup {
+    on_rails.lookup = ContactLookup {
         contact: WheelsetContact {
             lateral_displacement: y,
-            roll: (left_end - right_end) * inverse_span
-                + (position.left_vertical - position.right_vertical) * inverse_span,
-            axle_height: 0.5 * (left_end + right_end)
-                + 0.5 * (position.left_vertical + position.right_vertical),
-            left: left.side,
-            right: right.side,
+            roll: (left_end - right_end + position.left_vertical - position.right_vertical)
+                * inverse_span,
+            axle_height: 0.5
+                * (left_end + right_end + position.left_vertical + position.right_vertical),
+            left: wheels.sides[0],
+            right: wheels.sides[1],
         },
         height_derivatives: [0.5 * (left_slope + right_slope), 0.0],
         roll_derivatives: [(left_slope - right_slope) * inverse_span, 0.0],
     };
-    let kinematics = RailKinematics {
-        vertical_rate: 0.5 * (left_rate + right_rate)
-            + 0.5 * (velocity.left_vertical + velocity.right_vertical),
-        roll_rate: (left_rate - right_rate) * inverse_span
-            + (velocity.left_vertical - velocity.right_vertical) * inverse_span,
-        vertical_acceleration: 0.5 * (left_acceleration + right_acceleration)
-            + 0.5 * (acceleration.left_vertical + acceleration.right_vertical),
-        roll_acceleration: (left_acceleration - right_acceleration) * inverse_span
-            + (acceleration.left_vertical - acceleration.right_vertical) * inverse_span,
+    on_rails.kinematics = RailKinematics {
+        vertical_rate: 0.5
+            * (left_rate + right_rate + velocity.left_vertical + velocity.right_vertical),
+        roll_rate: (left_rate - right_rate + velocity.left_vertical - velocity.right_vertical)
+            * inverse_span,
+        vertical_acceleration: 0.5
+            * (left_acceleration
+                + right_acceleration
+                + acceleration.left_vertical
+                + acceleration.right_vertical),
+        roll_acceleration: (left_acceleration - right_acceleration + acceleration.left_vertical
+            - acceleration.right_vertical)
+            * inverse_span,
         rail_vertical_rate: [velocity.left_vertical, velocity.right_vertical],
     };
-    Ok(ContactOnRails {
-        lookup,
-        kinematics,
-        relative,
-    })
+    on_rails.relative = relative;
+    Ok(())
 }
 
 /// The creep laws of the left and right wheel at their positions `relative` on their rails.

@@ -19,9 +19,7 @@ use crate::contact::material::ContactError;
 use crate::contact::setup::ContactSetup;
 use crate::contact::solution::{GeometryError, SideContact};
 use crate::contact::solver::ContactSolver;
-use crate::contact::table::{
-    ContactLookup, ContactTable, OutOfTable, SideLookup, TableRange, Wheel,
-};
+use crate::contact::table::{ContactLookup, ContactTable, OutOfTable, TableRange, WheelsLookup};
 use crate::profile::builtin::{s1002_wheel, uic60_rail_1in40};
 use crate::profile::ProfileError;
 
@@ -319,6 +317,7 @@ pub struct WheelRailContact {
     /// Constant-time location of a displacement among `sample_positions`.
     sample_index: SampleIndex,
     tape_circle_lateral: f64,
+    inverse_tape_circle_span: f64,
     friction: f64,
     centred: SideContact,
 }
@@ -378,12 +377,14 @@ impl WheelRailContact {
             .into_iter()
             .map(|[left, right]| [left.ok(), right.ok()])
             .collect();
+        let tape_circle_lateral = 0.5 * setup.flange_back_spacing + setup.tape_circle_offset;
         Ok(Self {
             table,
             sample_index: SampleIndex::new(&sample_positions),
             sample_positions,
             creep_laws,
-            tape_circle_lateral: 0.5 * setup.flange_back_spacing + setup.tape_circle_offset,
+            tape_circle_lateral,
+            inverse_tape_circle_span: 0.5 / tape_circle_lateral,
             friction: contact.friction_coefficient,
             centred: centre.contact.left,
         })
@@ -414,11 +415,13 @@ impl WheelRailContact {
         self.table.lookup(y)
     }
 
-    /// One wheel's contact at lateral displacement `y` (m) with the roll and axle height
-    /// there; outside the table an error.
+    /// The left and right wheel each at its own lateral displacement (m) with the heights of
+    /// the axle ends at the tape circles ([`ContactTable::lookup_wheels`]); outside the table
+    /// an error.
     #[inline]
-    pub fn lookup_side(&self, y: f64, wheel: Wheel) -> Result<SideLookup, OutOfTable> {
-        self.table.lookup_side(y, wheel)
+    pub fn lookup_wheels(&self, displacements: [f64; 2]) -> Result<WheelsLookup, OutOfTable> {
+        self.table
+            .lookup_wheels(displacements, self.tape_circle_lateral)
     }
 
     /// The creep laws of the left and right contact at lateral displacement `y` (m), linear
@@ -489,6 +492,13 @@ impl WheelRailContact {
     /// point lies at this plus the table's `wheel_position` from the centre.
     pub fn tape_circle_lateral(&self) -> f64 {
         self.tape_circle_lateral
+    }
+
+    /// `1/(2b)`, b the [`WheelRailContact::tape_circle_lateral`] (1/m): the roll of the axle
+    /// per unit difference of its ends' heights.
+    #[inline]
+    pub fn inverse_tape_circle_span(&self) -> f64 {
+        self.inverse_tape_circle_span
     }
 
     /// Coefficient of friction μ of the Shen–Hedrick–Elkins saturation (paper Eq. (7)).
