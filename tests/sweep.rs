@@ -182,6 +182,63 @@ fn bad_specifications_are_refused_with_what_is_wrong() {
     )
     .unwrap_err();
     assert!(e.contains("low below high"), "{e}");
+    let axis = "[[axis]]\nfield = \"crosswind\"\nvalues = [1.0]\n";
+    let running: [(&str, &[&str]); 5] = [
+        (
+            "[compute]\nlinear = false\nhopf = false\nnonlinear = false\nrunning_stability = true\n",
+            &["[running_stability]", "f0", "frequency_hz"],
+        ),
+        (
+            "[compute]\nrunning_stability = true\n[running_stability]\nspeeds_kmh = [200.0, 2000.0]\n",
+            &["[running_stability]", "2000", "10–900"],
+        ),
+        (
+            "[compute]\nrunning_stability = true\n[running_stability]\nspeeds_kmh = []\n",
+            &["speeds_kmh", "1 to 100"],
+        ),
+        (
+            "[compute]\nrunning_stability = true\n[running_stability]\nspectrum = \"german-medium\"\n",
+            &["spectrum", "german-low"],
+        ),
+        (
+            "[compute]\nrunning_stability = true\n[running_stability]\nlength_m = 50.0\n",
+            &["length_m", "200–100000"],
+        ),
+    ];
+    for (text, words) in running {
+        let e = sweep(&format!("{text}{axis}")).unwrap_err();
+        for word in words {
+            assert!(e.contains(word), "{text}\n→ {e}\n(missing {word})");
+        }
+    }
+}
+
+/// The running-stability assessment of a point: on the straight track, well below the critical
+/// speeds (v_n ≈ 255 km/h) the irregularity's ΣY stays far below its limit; far above them the
+/// vehicle hunts and the ΣY criterion fails (f0 from the point's linear critical mode).
+#[test]
+fn a_point_is_assessed_for_running_stability_about_its_own_hunting_frequency() {
+    let spec: SweepSpec = toml::from_str(
+        "[compute]\nlinear = true\nhopf = false\nnonlinear = false\nrunning_stability = true\n\
+         [settings]\nlinear_scan_step_kmh = 40.0\nlinear_tolerance_kmh = 2.0\n\
+         [running_stability]\nspeeds_kmh = [150.0, 450.0]\nlength_m = 1000.0\n\
+         [[axis]]\nfield = \"crosswind\"\nvalues = [0.0]\n",
+    )
+    .unwrap();
+    let sweep = Sweep::new(spec, case("straight-no-aero"), None).unwrap();
+    let row = sweep.compute(0, Path::new("."));
+    assert_eq!(row.error, "", "{row:?}");
+    let f0 = row.running_f0_hz.unwrap();
+    assert_eq!(Some(f0), row.linear_hz, "{row:?}");
+    assert_eq!(row.sum_y_exceeded_kmh, Some(450.0), "{row:?}");
+    assert!(row.sum_y_max_ratio.unwrap() > 1.0, "{row:?}");
+    assert!(row.frame_max_ratio.unwrap() > 0.0, "{row:?}");
+    let csv = railhunt::analysis::sweep::rows_csv(sweep.fields(), true, &[row]);
+    let header = csv.lines().next().unwrap();
+    assert!(
+        header.contains("running_f0_hz,sum_y_exceeded_kmh,sum_y_max_ratio"),
+        "{header}"
+    );
 }
 
 #[test]
@@ -366,6 +423,7 @@ fn the_example_specifications_are_valid() {
         ("crosswind-radius.toml", 42),
         ("bench-24.toml", 24),
         ("damper-tolerance-lhs.toml", 32),
+        ("running-stability-yaw-damper.toml", 4),
     ] {
         let path = root.join(name);
         let (ok, plan, err) = railhunt(&["sweep", path.to_str().unwrap(), "--plan"]);

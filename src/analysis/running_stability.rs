@@ -22,10 +22,13 @@
 
 use std::sync::Arc;
 
+use rayon::prelude::*;
+
+use super::equilibrium::quasi_static_state;
 use super::filter::BandPass;
 use crate::simulation::{Integrator, Simulation};
 use crate::vehicle::model::{Inputs, VehicleModel};
-use crate::vehicle::state::State;
+use crate::vehicle::state::{State, STATE_COUNT};
 
 /// Most samples of one run (an hour at [`SAMPLING_INTERVAL`]), so that a run's memory is
 /// bounded before it starts.
@@ -262,6 +265,84 @@ pub fn assess_run(
             frame_acceleration_limit(bogie_mass),
         )?,
     })
+}
+
+/// One vehicle run over one irregular track at a series of speeds ([`SpeedSeries::assess`]).
+#[derive(Debug, Clone)]
+pub struct SpeedSeries<'a> {
+    /// The vehicle on the design track, whose quasi-static state at each speed is the start.
+    pub design: &'a VehicleModel,
+    /// The same vehicle on the irregular track.
+    pub irregular: &'a Arc<VehicleModel>,
+    /// The integrator of the runs.
+    pub integrator: Integrator,
+    /// Crosswind, m/s.
+    pub crosswind: f64,
+    /// Length run at each speed, m.
+    pub length: f64,
+    /// The instability frequency f0 of the filter, Hz.
+    pub frequency: f64,
+}
+
+impl SpeedSeries<'_> {
+    /// Each speed (m/s) run from the design track's quasi-static state over the track and
+    /// assessed by both criteria, the first [`FILTER_SETTLING`] metres after the
+    /// irregularity's fade-in not assessed; in parallel over the speeds (the results in the
+    /// order of `speeds`, the same on any number of threads). `done` is called after each.
+    pub fn assess(
+        &self,
+        speeds: &[f64],
+        done: &(dyn Fn() + Sync),
+    ) -> Vec<Result<SpeedAssessment, String>> {
+        let fade_in = self.irregular.irregularity().map_or(0.0, |t| t.fade_in());
+        let settle = fade_in + FILTER_SETTLING;
+        speeds
+            .par_iter()
+            .map(|&speed| {
+                let outcome = (|| {
+                    let start = quasi_static_state(
+                        self.design,
+                        &Inputs::steady(speed, self.crosswind),
+                        0.0,
+                        &[0.0; STATE_COUNT],
+                    )
+                    .map_err(|e| e.to_string())?;
+                    let signals = run_over_track(
+                        self.irregular,
+                        self.integrator,
+                        start,
+                        speed,
+                        self.crosswind,
+                        self.length,
+                    )?;
+                    assess_run(self.irregular, &signals, speed, self.frequency, settle)
+                })();
+                done();
+                outcome
+            })
+            .collect()
+    }
+}
+
+/// The lowest speed of `results` (at `speeds`, m/s) at which the criterion `criterion`
+/// fails, and the largest ratio of its rms to its limit over the speeds that were assessed.
+pub fn first_exceeded(
+    speeds: &[f64],
+    results: &[Result<SpeedAssessment, String>],
+    criterion: impl Fn(&SpeedAssessment) -> &Assessment,
+) -> (Option<f64>, Option<f64>) {
+    let mut first: Option<f64> = None;
+    let mut largest: Option<f64> = None;
+    for (&speed, result) in speeds.iter().zip(results) {
+        if let Ok(assessment) = result {
+            let assessment = criterion(assessment);
+            largest = Some(largest.map_or(assessment.ratio(), |r| r.max(assessment.ratio())));
+            if !assessment.passes() && first.is_none_or(|v| speed < v) {
+                first = Some(speed);
+            }
+        }
+    }
+    (first, largest)
 }
 
 #[cfg(test)]

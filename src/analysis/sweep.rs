@@ -18,7 +18,9 @@
 //! At each point the linear critical speed with the frequency and the dominant body of its mode
 //! ([`crate::analysis::pairing::linear_critical`]) and the path following of
 //! [`crate::analysis::path_following`] (v_h, v_n and the hunting frequency at v_h) are computed,
-//! as the specification asks. A point's result is a [`PointRow`], a deterministic function of
+//! as the specification asks, and, when asked, the running-stability assessment of EN 14363
+//! over irregular track at a list of speeds ([`crate::analysis::running_stability`]), about the
+//! point's own hunting frequency. A point's result is a [`PointRow`], a deterministic function of
 //! the specification and the point's index, so the rows do not depend on where, in what order
 //! or on how many threads they are computed.
 //!
@@ -31,7 +33,10 @@
 use crate::analysis::cases::{LinearSettings, StabilityCase};
 use crate::analysis::pairing::{linear_critical, PairDefinition, PairingSettings};
 use crate::analysis::path_following::{follow_path, PathFollowingSettings, Transition, KMH};
+use crate::analysis::running_stability::{first_exceeded, SpeedSeries};
 use crate::analysis::sensitivity::{with_field, with_number};
+use crate::irregularity::settings::IrregularitySettings;
+use crate::irregularity::TrackSpectrum;
 use crate::random::SplitMix64;
 use crate::track::{CurveGeometry, Track};
 use serde::{Deserialize, Serialize};
@@ -57,6 +62,9 @@ pub struct SweepSpec {
     /// Speed range and resolution of the critical speeds.
     #[serde(default)]
     pub settings: SettingsSpec,
+    /// The running-stability assessment's speeds and track (`[compute] running_stability`).
+    #[serde(default)]
+    pub running_stability: RunningStabilitySpec,
     /// The grid axes, `[[axis]]` tables.
     #[serde(default, rename = "axis")]
     pub axes: Vec<AxisSpec>,
@@ -115,6 +123,10 @@ pub struct ComputeSpec {
     /// The nonlinear critical speed v_n. Default true.
     #[serde(default = "yes")]
     pub nonlinear: bool,
+    /// The running-stability assessment over irregular track (`[running_stability]`).
+    /// Default false.
+    #[serde(default)]
+    pub running_stability: bool,
 }
 
 fn yes() -> bool {
@@ -127,6 +139,7 @@ impl Default for ComputeSpec {
             linear: true,
             hopf: true,
             nonlinear: true,
+            running_stability: false,
         }
     }
 }
@@ -135,6 +148,116 @@ impl ComputeSpec {
     /// True when the path following runs.
     pub fn path_following(&self) -> bool {
         self.hopf || self.nonlinear
+    }
+}
+
+/// The running-stability assessment at each point, as `railhunt running-stability` makes it:
+/// the point's vehicle from the quasi-static state of the design track over irregular track at
+/// each speed, ΣY and the bogie-frame acceleration against their limits. The track is the
+/// point's own `[irregularity]` when its parameter file has one, else the spectrum (or file)
+/// named here; the filter's f0 is `frequency_hz`, else the point's hunting frequency at v_h,
+/// else the frequency of its linear critical mode.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunningStabilitySpec {
+    /// Speeds, km/h. Default 200, 220, …, 380.
+    #[serde(default = "default_assessment_speeds")]
+    pub speeds_kmh: Vec<f64>,
+    /// Length of track run at each speed, m. Default 2000.
+    #[serde(default = "default_assessment_length")]
+    pub length_m: f64,
+    /// Named spectrum of the synthetic track. Default `german-low`.
+    #[serde(default = "default_spectrum")]
+    pub spectrum: String,
+    /// Seed of the synthetic track. Default 1.
+    #[serde(default = "default_seed")]
+    pub seed: u64,
+    /// A measured irregularity file instead of the spectrum (relative to the specification).
+    #[serde(default)]
+    pub file: Option<String>,
+    /// The filter's f0, Hz (default: the point's hunting frequency).
+    #[serde(default)]
+    pub frequency_hz: Option<f64>,
+}
+
+/// Most speeds of one point's assessment.
+pub const MAX_ASSESSMENT_SPEEDS: usize = 100;
+
+fn default_assessment_speeds() -> Vec<f64> {
+    (0..10).map(|k| 200.0 + 20.0 * k as f64).collect()
+}
+
+fn default_assessment_length() -> f64 {
+    2000.0
+}
+
+fn default_spectrum() -> String {
+    "german-low".to_string()
+}
+
+fn default_seed() -> u64 {
+    1
+}
+
+impl Default for RunningStabilitySpec {
+    fn default() -> Self {
+        RunningStabilitySpec {
+            speeds_kmh: default_assessment_speeds(),
+            length_m: default_assessment_length(),
+            spectrum: default_spectrum(),
+            seed: default_seed(),
+            file: None,
+            frequency_hz: None,
+        }
+    }
+}
+
+impl RunningStabilitySpec {
+    /// Checks the speeds, the length, the frequency and the spectrum's name.
+    fn validate(&self, compute: &ComputeSpec) -> Result<(), String> {
+        let table = "[running_stability]";
+        if self.speeds_kmh.is_empty() || self.speeds_kmh.len() > MAX_ASSESSMENT_SPEEDS {
+            return Err(format!(
+                "{table}: speeds_kmh has {} speeds; give 1 to {MAX_ASSESSMENT_SPEEDS}",
+                self.speeds_kmh.len()
+            ));
+        }
+        if let Some(v) = self
+            .speeds_kmh
+            .iter()
+            .find(|v| !(v.is_finite() && (10.0..=900.0).contains(*v)))
+        {
+            return Err(format!("{table}: speed {v} km/h must lie in 10–900 km/h"));
+        }
+        if !(self.length_m.is_finite() && (200.0..=100_000.0).contains(&self.length_m)) {
+            return Err(format!(
+                "{table}: length_m {} m must lie in 200–100000 m (two windows of 100 m after                  the settling)",
+                self.length_m
+            ));
+        }
+        if let Some(f) = self.frequency_hz {
+            if !(f.is_finite() && (0.2..=20.0).contains(&f)) {
+                return Err(format!(
+                    "{table}: frequency_hz {f} Hz must lie in 0.2–20 Hz"
+                ));
+            }
+        } else if !(compute.hopf || compute.linear) {
+            return Err(format!(
+                "{table}: the filter needs f0: set frequency_hz, or compute hopf or linear                  (whose frequency is then used)"
+            ));
+        }
+        TrackSpectrum::from_name(&self.spectrum).map_err(|e| format!("{table}: spectrum: {e}"))?;
+        Ok(())
+    }
+
+    /// The irregularity of a point whose own parameter file names none.
+    fn track(&self) -> IrregularitySettings {
+        IrregularitySettings::for_run(
+            self.length_m,
+            &self.spectrum,
+            self.seed,
+            self.file.as_ref().map(Into::into),
+        )
     }
 }
 
@@ -400,8 +523,15 @@ impl Sweep {
         base_pair: Option<PairDefinition>,
     ) -> Result<Sweep, String> {
         let (path, linear) = spec.settings.resolve()?;
-        if !(spec.compute.linear || spec.compute.path_following()) {
-            return Err("[compute]: nothing to compute; set linear, hopf or nonlinear".to_string());
+        if !(spec.compute.linear || spec.compute.path_following() || spec.compute.running_stability)
+        {
+            return Err(
+                "[compute]: nothing to compute; set linear, hopf, nonlinear or running_stability"
+                    .to_string(),
+            );
+        }
+        if spec.compute.running_stability {
+            spec.running_stability.validate(&spec.compute)?;
         }
         let mut fields: Vec<String> = spec.axes.iter().map(|a| a.field.clone()).collect();
         if let Some(lhs) = &spec.latin_hypercube {
@@ -553,7 +683,12 @@ impl Sweep {
 
     fn compute_into(&self, k: usize, base: &Path, row: &mut PointRow) -> Result<(), String> {
         let case = self.case(k)?;
-        let model = Arc::new(case.configuration.build_model(base)?);
+        // The critical speeds are those of the design track; a point's own irregularity is
+        // the track of its running-stability assessment.
+        let mut design = case.configuration.clone();
+        design.irregularity = IrregularitySettings::default();
+        let table = design.contact_table(base)?;
+        let model = Arc::new(design.build_model_with_table(table.clone(), base)?);
         let compute = self.spec.compute;
         let (linear, path) = rayon::join(
             || {
@@ -603,6 +738,60 @@ impl Sweep {
             }
             Some(Err(e)) => errors.push(format!("path following: {e}")),
             None => {}
+        }
+        if compute.running_stability {
+            let spec = &self.spec.running_stability;
+            match spec.frequency_hz.or(row.hunting_hz).or(row.linear_hz) {
+                None => errors.push(
+                    "running stability: no hunting frequency for the filter's f0 (no v_h and no                      linear critical speed in the range); set [running_stability] frequency_hz"
+                        .to_string(),
+                ),
+                Some(frequency) => {
+                    let mut irregular = case.configuration.clone();
+                    if irregular.irregularity.is_design_track() {
+                        irregular.irregularity = spec.track();
+                    }
+                    let irregular_model =
+                        Arc::new(irregular.build_model_with_table(table, base)?);
+                    let speeds: Vec<f64> = spec.speeds_kmh.iter().map(|v| v * KMH).collect();
+                    let series = SpeedSeries {
+                        design: &model,
+                        irregular: &irregular_model,
+                        integrator: irregular.integrator,
+                        crosswind: case.crosswind,
+                        length: spec.length_m,
+                        frequency,
+                    };
+                    let results = series.assess(&speeds, &|| {});
+                    let kmh = |v: Option<f64>| v.map(|v| round_to(v / KMH, 2));
+                    let (sum_y, sum_y_ratio) =
+                        first_exceeded(&speeds, &results, |a| &a.guiding_force);
+                    let (frame, frame_ratio) =
+                        first_exceeded(&speeds, &results, |a| &a.frame_acceleration);
+                    row.running_f0_hz = Some(round_to(frequency, 3));
+                    row.sum_y_exceeded_kmh = kmh(sum_y);
+                    row.sum_y_max_ratio = sum_y_ratio.map(|r| round_to(r, 4));
+                    row.frame_exceeded_kmh = kmh(frame);
+                    row.frame_max_ratio = frame_ratio.map(|r| round_to(r, 4));
+                    let failed: Vec<String> = speeds
+                        .iter()
+                        .zip(&results)
+                        .filter_map(|(v, r)| {
+                            r.as_ref()
+                                .err()
+                                .map(|e| format!("{:.1} km/h: {e}", v / KMH))
+                        })
+                        .collect();
+                    if failed.len() == speeds.len() {
+                        errors.push(format!("running stability: {}", failed.join("; ")));
+                    } else if !failed.is_empty() {
+                        notes.push(format!("running stability not assessed at {}", failed.join("; ")));
+                    }
+                    if sum_y.is_none() && frame.is_none() && failed.is_empty() {
+                        notes.push("running stability: both criteria hold at every speed".to_string());
+                    }
+                }
+            }
         }
         row.note = notes.join("; ");
         if errors.is_empty() {
@@ -722,6 +911,21 @@ pub struct PointRow {
     pub hunting_hz: Option<f64>,
     /// Nonlinear critical speed v_n.
     pub nonlinear_kmh: Option<f64>,
+    /// The f0 of the running-stability assessment, Hz.
+    #[serde(default)]
+    pub running_f0_hz: Option<f64>,
+    /// The lowest assessed speed at which the ΣY criterion fails.
+    #[serde(default)]
+    pub sum_y_exceeded_kmh: Option<f64>,
+    /// The largest ratio of ΣY's sliding rms to its limit over the assessed speeds.
+    #[serde(default)]
+    pub sum_y_max_ratio: Option<f64>,
+    /// The lowest assessed speed at which the bogie-frame acceleration criterion fails.
+    #[serde(default)]
+    pub frame_exceeded_kmh: Option<f64>,
+    /// The largest ratio of the frame acceleration's sliding rms to its limit.
+    #[serde(default)]
+    pub frame_max_ratio: Option<f64>,
     /// Why a speed that was asked for is absent (none in range, below the range, …).
     pub note: String,
     /// What failed.
@@ -745,6 +949,11 @@ impl PointRow {
             hopf_kmh: None,
             hunting_hz: None,
             nonlinear_kmh: None,
+            running_f0_hz: None,
+            sum_y_exceeded_kmh: None,
+            sum_y_max_ratio: None,
+            frame_exceeded_kmh: None,
+            frame_max_ratio: None,
             note: String::new(),
             error: String::new(),
             seconds: 0.0,
@@ -808,9 +1017,11 @@ fn same_values(point: &[f64], read: &[f64]) -> bool {
 }
 
 /// The CSV of the rows (sorted by point): `point`, the fields, `status`, `linear_kmh`,
-/// `linear_hz`, `linear_body`, `hopf_kmh`, `hunting_hz`, `nonlinear_kmh`, `note`, `error`;
-/// an empty field is a value not asked for or not found (the note says which).
-pub fn rows_csv(fields: &[String], rows: &[PointRow]) -> String {
+/// `linear_hz`, `linear_body`, `hopf_kmh`, `hunting_hz`, `nonlinear_kmh`, with
+/// `running_stability` also `running_f0_hz`, `sum_y_exceeded_kmh`, `sum_y_max_ratio`,
+/// `frame_exceeded_kmh`, `frame_max_ratio`, then `note`, `error`; an empty field is a value
+/// not asked for or not found (the note says which).
+pub fn rows_csv(fields: &[String], running_stability: bool, rows: &[PointRow]) -> String {
     let mut header = vec!["point".to_string()];
     header.extend(fields.iter().cloned());
     header.extend(
@@ -822,11 +1033,22 @@ pub fn rows_csv(fields: &[String], rows: &[PointRow]) -> String {
             "hopf_kmh",
             "hunting_hz",
             "nonlinear_kmh",
-            "note",
-            "error",
         ]
         .map(String::from),
     );
+    if running_stability {
+        header.extend(
+            [
+                "running_f0_hz",
+                "sum_y_exceeded_kmh",
+                "sum_y_max_ratio",
+                "frame_exceeded_kmh",
+                "frame_max_ratio",
+            ]
+            .map(String::from),
+        );
+    }
+    header.extend(["note", "error"].map(String::from));
     let mut text = header.join(",");
     text.push('\n');
     let number = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v}"));
@@ -848,6 +1070,13 @@ pub fn rows_csv(fields: &[String], rows: &[PointRow]) -> String {
         line.push(number(row.hopf_kmh));
         line.push(number(row.hunting_hz));
         line.push(number(row.nonlinear_kmh));
+        if running_stability {
+            line.push(number(row.running_f0_hz));
+            line.push(number(row.sum_y_exceeded_kmh));
+            line.push(number(row.sum_y_max_ratio));
+            line.push(number(row.frame_exceeded_kmh));
+            line.push(number(row.frame_max_ratio));
+        }
         line.push(csv_text(&row.note));
         line.push(csv_text(&row.error));
         text.push_str(&line.join(","));

@@ -7,21 +7,16 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 
 use super::csv::TextCsv;
 use super::output::check_output_dir;
 use super::pairing::PairOption;
 use super::stability::{analyse_with_progress, CaseArgs};
 use crate::analysis::cases::CaseResult;
-use crate::analysis::equilibrium::quasi_static_state;
 use crate::analysis::path_following::KMH;
-use crate::analysis::running_stability::{
-    assess_run, run_over_track, SpeedAssessment, FILTER_SETTLING,
-};
+use crate::analysis::running_stability::{SpeedAssessment, SpeedSeries};
 use crate::irregularity::settings::IrregularitySettings;
 use crate::plot::{Figure, MarkerLine, Panel, Series, SeriesStyle};
-use crate::vehicle::model::Inputs;
 
 /// Most speeds of one command.
 pub const MAX_SPEEDS: usize = 100;
@@ -206,16 +201,12 @@ fn compute(args: &RunningStabilityArgs) -> Result<Report, String> {
     let mut design_case = case.clone();
     let from_command_line = case.configuration.irregularity.is_design_track();
     let irregularity = if from_command_line {
-        let mut settings = IrregularitySettings {
-            length: args.length + 10.0,
-            seed: args.seed,
-            ..IrregularitySettings::default()
-        };
-        match &args.irregularity {
-            Some(file) => settings.file = Some(file.clone()),
-            None => settings.spectrum = Some(args.spectrum.clone()),
-        }
-        settings
+        IrregularitySettings::for_run(
+            args.length,
+            &args.spectrum,
+            args.seed,
+            args.irregularity.clone(),
+        )
     } else {
         case.configuration.irregularity.clone()
     };
@@ -250,9 +241,6 @@ fn compute(args: &RunningStabilityArgs) -> Result<Report, String> {
             ))
         }
     };
-    let fade_in = model.irregularity().map_or(0.0, |t| t.fade_in());
-    let settle = fade_in + FILTER_SETTLING;
-
     let bar = ProgressBar::new(speeds.len() as u64);
     if let Ok(style) = ProgressStyle::with_template(
         "[{elapsed_precise}] {bar:30} {pos}/{len} speeds, about {eta} left  {msg}",
@@ -260,32 +248,15 @@ fn compute(args: &RunningStabilityArgs) -> Result<Report, String> {
         bar.set_style(style);
     }
     bar.set_message(format!("{} over {} m", case.name, args.length));
-    let crosswind = case.crosswind;
-    let results: Vec<Result<SpeedAssessment, String>> = speeds
-        .par_iter()
-        .map(|&speed| {
-            let outcome = (|| {
-                let start = quasi_static_state(
-                    &design_model,
-                    &Inputs::steady(speed, crosswind),
-                    0.0,
-                    &[0.0; crate::vehicle::state::STATE_COUNT],
-                )
-                .map_err(|e| e.to_string())?;
-                let signals = run_over_track(
-                    &model,
-                    irregular.integrator,
-                    start,
-                    speed,
-                    crosswind,
-                    args.length,
-                )?;
-                assess_run(&model, &signals, speed, frequency, settle)
-            })();
-            bar.inc(1);
-            outcome
-        })
-        .collect();
+    let series = SpeedSeries {
+        design: &design_model,
+        irregular: &model,
+        integrator: irregular.integrator,
+        crosswind: case.crosswind,
+        length: args.length,
+        frequency,
+    };
+    let results = series.assess(&speeds, &|| bar.inc(1));
     bar.finish_and_clear();
     let settings = &irregular.irregularity;
     let track = match (&settings.file, &settings.spectrum) {

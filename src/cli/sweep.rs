@@ -301,8 +301,11 @@ fn write_results(
     runner: &str,
 ) -> Result<(), String> {
     let csv_path = out.join("sweep.csv");
-    std::fs::write(&csv_path, rows_csv(sweep.fields(), rows))
-        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
+    std::fs::write(
+        &csv_path,
+        rows_csv(sweep.fields(), sweep.spec().compute.running_stability, rows),
+    )
+    .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
     sweep_figure(sweep, rows)
         .save_png(&out.join("sweep.png"))
         .map_err(|e| e.to_string())?;
@@ -381,7 +384,15 @@ fn sweep_figure(sweep: &Sweep, rows: &[PointRow]) -> Figure {
     // One speed scale for every panel, so that the panels compare at a glance.
     let speeds = rows
         .iter()
-        .flat_map(|r| [r.linear_kmh, r.hopf_kmh, r.nonlinear_kmh])
+        .flat_map(|r| {
+            [
+                r.linear_kmh,
+                r.hopf_kmh,
+                r.nonlinear_kmh,
+                r.sum_y_exceeded_kmh,
+                r.frame_exceeded_kmh,
+            ]
+        })
         .flatten();
     let (low, high) = speeds.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
@@ -437,6 +448,16 @@ fn speed_panel(title: &str, x_field: &str, rows: &[&PointRow], style: SeriesStyl
     );
     add("v_h (Hopf)", series(|r| r.hopf_kmh), style);
     add("linear critical", series(|r| r.linear_kmh), style);
+    add(
+        "ΣY limit first reached on irregular track (EN 14363)",
+        series(|r| r.sum_y_exceeded_kmh),
+        style,
+    );
+    add(
+        "frame acceleration limit first reached",
+        series(|r| r.frame_exceeded_kmh),
+        style,
+    );
     panel
 }
 

@@ -139,6 +139,19 @@ impl IrregularitySettings {
         Ok(())
     }
 
+    /// A synthetic track from `spectrum` with `seed`, or the measured `file` when one is
+    /// given, for a run over `run_length` m: 10 m longer than the run (the wheelsets behind
+    /// the first stay on it), the other settings at their defaults.
+    pub fn for_run(run_length: f64, spectrum: &str, seed: u64, file: Option<PathBuf>) -> Self {
+        IrregularitySettings {
+            length: run_length + 10.0,
+            seed,
+            spectrum: file.is_none().then(|| spectrum.to_string()),
+            file,
+            ..IrregularitySettings::default()
+        }
+    }
+
     /// Whether the track is the design track (no source named).
     pub fn is_design_track(&self) -> bool {
         self.file.is_none() && self.spectrum.is_none()
