@@ -1429,3 +1429,18 @@ fn input_derivatives_are_refused_for_what_is_not_a_continuous_input_or_of_order_
         Fmi2Status::Ok
     );
 }
+
+#[test]
+fn the_irregularity_seed_is_an_integer_parameter_that_refuses_values_outside_its_range() {
+    let fmu = Fmu::new();
+    fmu.set_integer("irregularity.seed", 7);
+    let reference = vr("irregularity.seed");
+    // SAFETY: one element.
+    let status = unsafe { fmu::fmi2SetInteger(fmu.component, &reference, 1, &-1) };
+    assert_eq!(status, Fmi2Status::Error);
+    let message = fmu.last_message();
+    assert!(
+        message.contains("irregularity.seed") && message.contains("-1") && message.contains("0"),
+        "{message}"
+    );
+}

@@ -44,6 +44,50 @@ pub const HALF_BANDWIDTH: f64 = 2.0;
 /// quasi-static part of the signal (curving forces); the band then starts here.
 pub const MIN_LOWER_EDGE: f64 = 0.5;
 
+/// Most speeds of one assessment.
+pub const MAX_SPEEDS: usize = 100;
+/// The speeds, km/h, an assessment accepts.
+pub const SPEED_RANGE_KMH: (f64, f64) = (10.0, 900.0);
+/// The run lengths, m, an assessment accepts: at least two windows after the settling, at most
+/// 100 km.
+pub const LENGTH_RANGE: (f64, f64) = (200.0, 100_000.0);
+/// The instability frequencies f0, Hz, a filter accepts.
+pub const FREQUENCY_RANGE: (f64, f64) = (0.2, 20.0);
+
+/// Checks a speed `value` (km/h) given as `name`.
+pub fn check_speed_kmh(name: &str, value: f64) -> Result<(), String> {
+    let (low, high) = SPEED_RANGE_KMH;
+    if value.is_finite() && (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name}: {value} km/h must lie in {low}–{high} km/h"
+        ))
+    }
+}
+
+/// Checks a run length `value` (m) given as `name`.
+pub fn check_length(name: &str, value: f64) -> Result<(), String> {
+    let (low, high) = LENGTH_RANGE;
+    if value.is_finite() && (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} {value} m must lie in {low}–{high} m (two windows of 100 m after the settling)"
+        ))
+    }
+}
+
+/// Checks an instability frequency `value` (Hz) given as `name`.
+pub fn check_frequency(name: &str, value: f64) -> Result<(), String> {
+    let (low, high) = FREQUENCY_RANGE;
+    if value.is_finite() && (low..=high).contains(&value) {
+        Ok(())
+    } else {
+        Err(format!("{name} {value} Hz must lie in {low}–{high} Hz"))
+    }
+}
+
 /// (ΣY)rms,lim in N for the static wheelset load `wheelset_load` (2Q0) in N.
 pub fn guiding_force_limit(wheelset_load: f64) -> f64 {
     let kilonewtons = wheelset_load * 1e-3;

@@ -33,7 +33,9 @@
 use crate::analysis::cases::{LinearSettings, StabilityCase};
 use crate::analysis::pairing::{linear_critical, PairDefinition, PairingSettings};
 use crate::analysis::path_following::{follow_path, PathFollowingSettings, Transition, KMH};
-use crate::analysis::running_stability::{first_exceeded, SpeedSeries};
+use crate::analysis::running_stability::{
+    check_frequency, check_length, check_speed_kmh, first_exceeded, SpeedSeries, MAX_SPEEDS,
+};
 use crate::analysis::sensitivity::{with_field, with_number};
 use crate::irregularity::settings::IrregularitySettings;
 use crate::irregularity::TrackSpectrum;
@@ -180,9 +182,6 @@ pub struct RunningStabilitySpec {
     pub frequency_hz: Option<f64>,
 }
 
-/// Most speeds of one point's assessment.
-pub const MAX_ASSESSMENT_SPEEDS: usize = 100;
-
 fn default_assessment_speeds() -> Vec<f64> {
     (0..10).map(|k| 200.0 + 20.0 * k as f64).collect()
 }
@@ -216,34 +215,22 @@ impl RunningStabilitySpec {
     /// Checks the speeds, the length, the frequency and the spectrum's name.
     fn validate(&self, compute: &ComputeSpec) -> Result<(), String> {
         let table = "[running_stability]";
-        if self.speeds_kmh.is_empty() || self.speeds_kmh.len() > MAX_ASSESSMENT_SPEEDS {
+        if self.speeds_kmh.is_empty() || self.speeds_kmh.len() > MAX_SPEEDS {
             return Err(format!(
-                "{table}: speeds_kmh has {} speeds; give 1 to {MAX_ASSESSMENT_SPEEDS}",
+                "{table}: speeds_kmh has {} speeds; give 1 to {MAX_SPEEDS}",
                 self.speeds_kmh.len()
             ));
         }
-        if let Some(v) = self
-            .speeds_kmh
-            .iter()
-            .find(|v| !(v.is_finite() && (10.0..=900.0).contains(*v)))
-        {
-            return Err(format!("{table}: speed {v} km/h must lie in 10–900 km/h"));
+        for &speed in &self.speeds_kmh {
+            check_speed_kmh(&format!("{table}: speed"), speed)?;
         }
-        if !(self.length_m.is_finite() && (200.0..=100_000.0).contains(&self.length_m)) {
-            return Err(format!(
-                "{table}: length_m {} m must lie in 200–100000 m (two windows of 100 m after                  the settling)",
-                self.length_m
-            ));
-        }
+        check_length(&format!("{table}: length_m"), self.length_m)?;
         if let Some(f) = self.frequency_hz {
-            if !(f.is_finite() && (0.2..=20.0).contains(&f)) {
-                return Err(format!(
-                    "{table}: frequency_hz {f} Hz must lie in 0.2–20 Hz"
-                ));
-            }
+            check_frequency(&format!("{table}: frequency_hz"), f)?;
         } else if !(compute.hopf || compute.linear) {
             return Err(format!(
-                "{table}: the filter needs f0: set frequency_hz, or compute hopf or linear                  (whose frequency is then used)"
+                "{table}: the filter needs f0: set frequency_hz, or compute hopf or linear \
+                 (whose frequency is then used)"
             ));
         }
         TrackSpectrum::from_name(&self.spectrum).map_err(|e| format!("{table}: spectrum: {e}"))?;

@@ -14,7 +14,7 @@ use crate::contact::pair::{current_directory, ProfilePair};
 use crate::contact::setup::ContactSetup;
 use crate::contact::solver::ContactSolver;
 use crate::contact::table::{ContactTable, TableRange};
-use crate::fmu::bench::{measure_step_overhead, OverheadSettings};
+use crate::fmu::bench::{measure_step_overhead, OverheadSettings, StepOverhead};
 use crate::irregularity::along_track::TrackIrregularity;
 use crate::irregularity::Irregularity;
 use crate::simulation::{Integrator, Simulation};
@@ -40,6 +40,10 @@ pub struct BenchArgs {
     /// critical speed and v_h) as `railhunt sweep` runs it on this machine's threads.
     #[arg(long, conflicts_with = "dynamics_only")]
     pub sweep_only: bool,
+    /// Measure only the FMI layer's cost per step (`fmu_step_overhead_pct`, the master's full
+    /// step, and `fmu_track_step_overhead_pct` with the track inputs moving every step).
+    #[arg(long, conflicts_with_all = ["dynamics_only", "sweep_only"])]
+    pub fmu_only: bool,
 }
 
 /// Runs `work` repeatedly for at least `budget` and returns the mean time per call in ns.
@@ -67,10 +71,56 @@ fn default_solver() -> Result<ContactSolver, String> {
         .map_err(|e| e.to_string())
 }
 
+/// The bench keys of the FMI layer's cost.
+fn fmu_json(fmu: &StepOverhead) -> serde_json::Value {
+    let range = |(low, high): (f64, f64)| [round(low, 2), round(high, 2)];
+    serde_json::json!({
+        "fmu_step_overhead_pct": round(fmu.overhead_pct, 2),
+        "fmu_step_overhead_pct_range": range(fmu.overhead_pct_range),
+        "fmu_native_step_ns": round(fmu.native_ns, 0),
+        "fmu_master_step_overhead_pct": round(fmu.master_overhead_pct, 2),
+        "fmu_track_step_overhead_pct": round(fmu.track_overhead_pct, 2),
+        "fmu_track_step_overhead_pct_range": range(fmu.track_overhead_pct_range),
+        "fmu_track_native_step_ns": round(fmu.track_native_ns, 0),
+        "fmu_track_master_step_overhead_pct": round(fmu.track_master_overhead_pct, 2),
+        "fmu_track_master_step_overhead_pct_range": range(fmu.track_master_overhead_pct_range),
+    })
+}
+
+fn print_fmu(fmu: &StepOverhead) {
+    println!(
+        "FMI layer per doStep at h = 1 ms: {:.2} % (batches {:.2} to {:.2} %) of the model's own {:.0} ns",
+        fmu.overhead_pct, fmu.overhead_pct_range.0, fmu.overhead_pct_range.1, fmu.native_ns
+    );
+    println!(
+        "the same with the track inputs moving every step: {:.2} % (batches {:.2} to {:.2} %) of the native step's {:.0} ns",
+        fmu.track_overhead_pct,
+        fmu.track_overhead_pct_range.0,
+        fmu.track_overhead_pct_range.1,
+        fmu.track_native_ns
+    );
+    println!(
+        "a master's whole coupled step (34 inputs and 32 derivatives set, doStep, 44 outputs read): {:.2} % (batches {:.2} to {:.2} %) of the native step with the forces, {:.0} ns",
+        fmu.track_master_overhead_pct,
+        fmu.track_master_overhead_pct_range.0,
+        fmu.track_master_overhead_pct_range.1,
+        fmu.track_native_full_ns
+    );
+}
+
 /// `railhunt bench`.
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     if args.dynamics_only {
         return report_dynamics(args.json);
+    }
+    if args.fmu_only {
+        let fmu = measure_step_overhead(&OverheadSettings::default())?;
+        if args.json {
+            println!("{}", serde_json::Value::Object(keys(fmu_json(&fmu))));
+        } else {
+            print_fmu(&fmu);
+        }
+        return Ok(());
     }
     if args.sweep_only {
         let sweep_local_s = super::sweep::bench_sweep_local()?;
@@ -129,17 +179,11 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
 
     if args.json {
         let mut object = dynamics_json(&dynamics);
+        object.extend(keys(fmu_json(&fmu)));
         object.extend(keys(serde_json::json!({
             "contact_lookup_ns": round(lookup_ns, 1),
             "creep_ns": round(creep_ns, 1),
             "contact_table_ms": round(table_ms, 2),
-            "fmu_step_overhead_pct": round(fmu.overhead_pct, 2),
-            "fmu_step_overhead_pct_range": [
-                round(fmu.overhead_pct_range.0, 2),
-                round(fmu.overhead_pct_range.1, 2)
-            ],
-            "fmu_native_step_ns": round(fmu.native_ns, 0),
-            "fmu_master_step_overhead_pct": round(fmu.master_overhead_pct, 2),
             "critical_speeds_all_s": round(critical_speeds_all_s, 2),
             "critical_speeds_pairs_s": round(critical_speeds_pairs_s, 2),
             "sensitivity_linear_s": round(sensitivity_linear_s, 2),
@@ -152,10 +196,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         println!("creep-force evaluation (Kalker + Shen–Hedrick–Elkins): {creep_ns:8.1} ns");
         println!("contact table LMA/UIC60 1:40, ±12 mm at 0.1 mm: {table_ms:8.2} ms");
         print_dynamics(&dynamics);
-        println!(
-            "FMI layer per doStep at h = 1 ms: {:.2} % (batches {:.2} to {:.2} %) of the model's own {:.0} ns",
-            fmu.overhead_pct, fmu.overhead_pct_range.0, fmu.overhead_pct_range.1, fmu.native_ns
-        );
+        print_fmu(&fmu);
         println!(
             "critical-speed --case all, the seven curve cases ({} threads): {critical_speeds_all_s:8.2} s",
             rayon::current_num_threads()

@@ -14,12 +14,11 @@ use super::pairing::PairOption;
 use super::stability::{analyse_with_progress, CaseArgs};
 use crate::analysis::cases::CaseResult;
 use crate::analysis::path_following::KMH;
-use crate::analysis::running_stability::{SpeedAssessment, SpeedSeries};
+use crate::analysis::running_stability::{
+    check_frequency, check_length, check_speed_kmh, SpeedAssessment, SpeedSeries, MAX_SPEEDS,
+};
 use crate::irregularity::settings::IrregularitySettings;
 use crate::plot::{Figure, MarkerLine, Panel, Series, SeriesStyle};
-
-/// Most speeds of one command.
-pub const MAX_SPEEDS: usize = 100;
 
 /// Arguments of `railhunt running-stability`.
 #[derive(Debug, Clone, clap::Args)]
@@ -78,12 +77,10 @@ fn parse_speeds(text: &str) -> Result<Vec<f64>, String> {
                     field.trim()
                 )
             })?;
-            if !(value.is_finite() && (10.0..=900.0).contains(&value)) {
-                return Err(format!("--speeds: {value} km/h must lie in 10–900 km/h"));
-            }
+            check_speed_kmh("--speeds", value)?;
             Ok(value * KMH)
         })
-        .collect::<Result<_, _>>()?;
+        .collect::<Result<_, String>>()?;
     if speeds.is_empty() || speeds.len() > MAX_SPEEDS {
         return Err(format!(
             "--speeds: give 1 to {MAX_SPEEDS} speeds, not {}",
@@ -174,16 +171,9 @@ pub fn bench_running_stability() -> Result<f64, String> {
 /// The path following on the design track and the assessment at every speed.
 fn compute(args: &RunningStabilityArgs) -> Result<Report, String> {
     let speeds = parse_speeds(&args.speeds)?;
-    if !(args.length.is_finite() && (200.0..=100_000.0).contains(&args.length)) {
-        return Err(format!(
-            "--length {} m must lie in 200–100000 m (two windows of 100 m after the settling)",
-            args.length
-        ));
-    }
+    check_length("--length", args.length)?;
     if let Some(f) = args.frequency {
-        if !(f.is_finite() && (0.2..=20.0).contains(&f)) {
-            return Err(format!("--frequency {f} Hz must lie in 0.2–20 Hz"));
-        }
+        check_frequency("--frequency", f)?;
     }
     let case_args = CaseArgs {
         case: args.case.clone(),

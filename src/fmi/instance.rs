@@ -111,6 +111,11 @@ impl PhaseSet {
         self.0 & (1 << phase as u8) != 0
     }
 
+    /// The set with `phase` added.
+    pub(crate) const fn with(self, phase: Phase) -> Self {
+        Self(self.0 | 1 << phase as u8)
+    }
+
     fn describe(self) -> String {
         let names: Vec<&str> = Phase::ALL
             .iter()
@@ -315,20 +320,21 @@ pub(crate) fn settable_phases(variable: &Variable) -> PhaseSet {
     let initial = variable.effective_initial();
     let is_input = variable.causality == Causality::Input;
     let not_constant = variable.variability != Variability::Constant;
-    let mut phases = Vec::new();
+    // Checked on every value set: a set of bits, no allocation.
+    let mut phases = PhaseSet::of(&[]);
     if is_input || (not_constant && matches!(initial, Some(Initial::Exact | Initial::Approx))) {
-        phases.push(Phase::Instantiated);
+        phases = phases.with(Phase::Instantiated);
     }
     if is_input || (not_constant && initial == Some(Initial::Exact)) {
-        phases.push(Phase::InitializationMode);
+        phases = phases.with(Phase::InitializationMode);
     }
     if is_input
         || (variable.causality == Causality::Parameter
             && variable.variability == Variability::Tunable)
     {
-        phases.push(Phase::StepComplete);
+        phases = phases.with(Phase::StepComplete);
     }
-    PhaseSet::of(&phases)
+    phases
 }
 
 fn describe(variable: &Variable) -> String {

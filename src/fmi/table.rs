@@ -155,11 +155,23 @@ impl VariableTable {
     }
 
     /// Position of the variable with this value reference in [`variables`](Self::variables).
+    /// Value references numbered 1, 2, 3, … (as most FMUs number them) are found by indexing,
+    /// in every fmi2Get/fmi2Set of every value; others by a binary search.
+    #[inline]
     pub fn position(&self, value_reference: u32) -> Option<usize> {
-        self.by_value_reference
-            .binary_search_by_key(&value_reference, |&(vr, _)| vr)
+        let dense = usize::try_from(value_reference)
             .ok()
-            .map(|found| self.by_value_reference[found].1)
+            .and_then(|vr| vr.checked_sub(1))
+            .and_then(|index| self.by_value_reference.get(index))
+            .filter(|&&(vr, _)| vr == value_reference);
+        match dense {
+            Some(&(_, position)) => Some(position),
+            None => self
+                .by_value_reference
+                .binary_search_by_key(&value_reference, |&(vr, _)| vr)
+                .ok()
+                .map(|found| self.by_value_reference[found].1),
+        }
     }
 
     /// The variable with this value reference.

@@ -12,18 +12,32 @@
 //! an outlier that moves the median by at most one rank. The spread reported is the range of
 //! the same estimate over consecutive batches of steps.
 //!
+//! A second pair of loops measures the coupling with a track model: the rails under every
+//! wheel move each step (a 0.1 mm, 3 Hz motion of every rail input, with its derivatives set
+//! through fmi2SetRealInputDerivatives), the master sets the 34 inputs and 32 derivatives, steps
+//! and reads the 16 outputs, the 24 rail forces and the four ΣY; the native loop sets the same
+//! rails and rates on the simulation, advances it and computes the same forces
+//! ([`VehicleModel::diagnostics`](crate::vehicle::model::VehicleModel::diagnostics)). Two
+//! figures come from them: fmi2DoStep alone against the native advance (the layer's cost per
+//! step, `fmu_track_step_overhead_pct`), and the master's whole step against the native step
+//! with the forces (the cost of some 110 values through the C interface as well).
+//!
 //! [`Simulation`]: crate::simulation::Simulation
 
 use std::ffi::CString;
 use std::path::{Path, PathBuf};
 use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
-use super::variables::{FIRST_OUTPUT, OUTPUT_COUNT, SPEED, WIND};
-use super::VehicleFmu;
+use super::variables::{
+    value_reference_of, Location, RailForce, RailQuantity, WheelsetQuantity, FIRST_OUTPUT,
+    OUTPUT_COUNT, SPEED, WIND,
+};
+use super::{rail_inputs, VehicleFmu};
 use crate::fmi::abi::{Fmi2Component, Fmi2Status, FMI2_CO_SIMULATION, FMI2_FALSE};
 use crate::fmi::master::{file_uri, MasterLog};
 use crate::fmi::model::CoSimModel;
 use crate::fmi::model_description::guid;
+use crate::vehicle::model::{InputRates, Inputs};
 
 /// What [`measure_step_overhead`] measures.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,6 +84,49 @@ pub struct StepOverhead {
     pub master_overhead_pct: f64,
     /// Smallest and largest batch value of `master_overhead_pct`, %.
     pub master_overhead_pct_range: (f64, f64),
+    /// The native step with the rails moving (inputs, rates, advance), ns.
+    pub track_native_ns: f64,
+    /// `fmu_track_step_overhead_pct`: as `overhead_pct`, fmi2DoStep with the rail inputs and
+    /// their derivatives changed before every step against the native step with the same.
+    pub track_overhead_pct: f64,
+    /// Smallest and largest batch value of `track_overhead_pct`, %.
+    pub track_overhead_pct_range: (f64, f64),
+    /// The native coupled step with the rail forces computed, ns.
+    pub track_native_full_ns: f64,
+    /// The master's full coupled step (see the module documentation) against the native one
+    /// with the forces, %.
+    pub track_master_overhead_pct: f64,
+    /// Smallest and largest batch value of `track_master_overhead_pct`, %.
+    pub track_master_overhead_pct_range: (f64, f64),
+}
+
+/// Amplitude (m) and angular frequency (rad/s) of the rails' motion of the coupled loops.
+const RAIL_MOTION: (f64, f64) = (1e-4, std::f64::consts::TAU * 3.0);
+
+/// The rail inputs of every wheel at `time` (`[y, z, y_dot, z_dot]`, wheels in the FMU's
+/// order) and their time derivatives: each wheel's rails on their own phase.
+fn moving_rails(time: f64) -> ([[f64; 4]; 8], [[f64; 4]; 8]) {
+    let (amplitude, omega) = RAIL_MOTION;
+    let mut values = [[0.0; 4]; 8];
+    let mut rates = [[0.0; 4]; 8];
+    for (wheel, (value, rate)) in values.iter_mut().zip(&mut rates).enumerate() {
+        let phase = omega * time + 0.7 * wheel as f64;
+        let (sin_y, cos_y) = phase.sin_cos();
+        let (sin_z, cos_z) = (phase + 1.0).sin_cos();
+        *value = [
+            amplitude * sin_y,
+            amplitude * sin_z,
+            amplitude * omega * cos_y,
+            amplitude * omega * cos_z,
+        ];
+        *rate = [
+            amplitude * omega * cos_y,
+            amplitude * omega * cos_z,
+            -amplitude * omega * omega * sin_y,
+            -amplitude * omega * omega * sin_z,
+        ];
+    }
+    (values, rates)
 }
 
 /// Median of samples (the mean of the two middle ones for an even count); NaN if empty.
@@ -216,8 +273,40 @@ pub fn measure_step_overhead(settings: &OverheadSettings) -> Result<StepOverhead
         .simulation()
         .cloned()
         .ok_or("the FMU model did not initialize")?;
+    let mut native_track = native.clone();
     let fmi = FmiRun::new(&resources.resources())?;
     let master = FmiRun::new(&resources.resources())?;
+    let track_master = FmiRun::new(&resources.resources())?;
+    // The track inputs (wheel by wheel, in RailQuantity::ALL order), and what a track model
+    // reads: the outputs, the rail forces and ΣY.
+    let mut rail_references = Vec::new();
+    let mut track_outputs: Vec<u32> = (FIRST_OUTPUT..FIRST_OUTPUT + OUTPUT_COUNT as u32).collect();
+    for wheelset in 0..4 {
+        for side in 0..2 {
+            for quantity in RailQuantity::ALL {
+                rail_references.push(value_reference_of(Location::Rail {
+                    wheelset,
+                    side,
+                    quantity,
+                }));
+            }
+            for component in RailForce::ALL {
+                track_outputs.push(value_reference_of(Location::RailForce {
+                    wheelset,
+                    side,
+                    component,
+                }));
+            }
+        }
+        track_outputs.push(value_reference_of(Location::Wheelset {
+            wheelset,
+            quantity: WheelsetQuantity::GuidingForceSum,
+        }));
+    }
+    let mut track_inputs = vec![SPEED, WIND];
+    track_inputs.extend(&rail_references);
+    let first_order = vec![1; rail_references.len()];
+    let mut track_values = vec![0.0; OUTPUT_COUNT + 28];
 
     let input_references = [SPEED, WIND];
     let input_values = [inputs.speed, inputs.crosswind];
@@ -225,16 +314,21 @@ pub fn measure_step_overhead(settings: &OverheadSettings) -> Result<StepOverhead
     let mut outputs = vec![0.0; OUTPUT_COUNT];
 
     let steps = settings.rounds * settings.steps_per_round;
-    let mut costs = [
-        Vec::with_capacity(steps),
-        Vec::with_capacity(steps),
-        Vec::with_capacity(steps),
-    ];
+    let mut costs: [Vec<f64>; 5] = std::array::from_fn(|_| Vec::with_capacity(steps));
+    // The coupled loops' full steps (native with the forces; the master's 34 sets, 32
+    // derivatives, doStep and 44 gets); `costs` holds their steps alone.
+    let mut track_full: [Vec<f64>; 2] = std::array::from_fn(|_| Vec::with_capacity(steps));
     let mut time = 0.0_f64;
     for step in 0..steps {
         let end = time + h;
-        for offset in 0..3 {
-            let which = (step + offset) % 3;
+        let (rails, rates) = moving_rails(time);
+        let flat_rails: Vec<f64> = [inputs.speed, inputs.crosswind]
+            .into_iter()
+            .chain(rails.iter().flatten().copied())
+            .collect();
+        let flat_rates: Vec<f64> = rates.iter().flatten().copied().collect();
+        for offset in 0..5 {
+            let which = (step + offset) % 5;
             let cost = match which {
                 0 => timed(|| {
                     native.set_inputs(inputs);
@@ -244,6 +338,61 @@ pub fn measure_step_overhead(settings: &OverheadSettings) -> Result<StepOverhead
                 1 => timed(|| {
                     fmi.check(unsafe { super::fmi2DoStep(fmi.component, time, h, FMI2_FALSE) })
                 })?,
+                3 => {
+                    let clock = Instant::now();
+                    native_track.set_inputs(Inputs {
+                        rails: rail_inputs(&rails),
+                        ..inputs
+                    });
+                    native_track.set_input_rates(InputRates {
+                        rails: rail_inputs(&rates),
+                        ..InputRates::default()
+                    });
+                    native_track
+                        .advance_to(end, |_, _| {})
+                        .map_err(|e| e.to_string())?;
+                    let stepped = clock.elapsed().as_nanos() as f64;
+                    let forces = native_track
+                        .model()
+                        .diagnostics(end, native_track.state(), &native_track.inputs())
+                        .map_err(|e| e.to_string())?;
+                    std::hint::black_box(&forces);
+                    track_full[0].push(clock.elapsed().as_nanos() as f64);
+                    stepped
+                }
+                // SAFETY: a live component; arrays of the stated lengths.
+                4 => unsafe {
+                    let clock = Instant::now();
+                    track_master.check(super::fmi2SetReal(
+                        track_master.component,
+                        track_inputs.as_ptr(),
+                        track_inputs.len(),
+                        flat_rails.as_ptr(),
+                    ))?;
+                    track_master.check(super::fmi2SetRealInputDerivatives(
+                        track_master.component,
+                        rail_references.as_ptr(),
+                        rail_references.len(),
+                        first_order.as_ptr(),
+                        flat_rates.as_ptr(),
+                    ))?;
+                    let stepped = timed(|| {
+                        track_master.check(super::fmi2DoStep(
+                            track_master.component,
+                            time,
+                            h,
+                            FMI2_FALSE,
+                        ))
+                    })?;
+                    track_master.check(super::fmi2GetReal(
+                        track_master.component,
+                        track_outputs.as_ptr(),
+                        track_outputs.len(),
+                        track_values.as_mut_ptr(),
+                    ))?;
+                    track_full[1].push(clock.elapsed().as_nanos() as f64);
+                    stepped
+                },
                 // SAFETY: a live component; arrays of the stated lengths.
                 _ => timed(|| unsafe {
                     master.check(super::fmi2SetReal(
@@ -265,8 +414,9 @@ pub fn measure_step_overhead(settings: &OverheadSettings) -> Result<StepOverhead
         }
         time = end;
     }
-    let [native_costs, do_step_costs, master_costs] = &costs;
-    let range = |series: &[f64]| {
+    let [native_costs, do_step_costs, master_costs, track_native_costs, track_master_costs] =
+        &costs;
+    let range = |series: &[f64], native_costs: &[f64]| {
         series
             .chunks(settings.steps_per_round)
             .zip(native_costs.chunks(settings.steps_per_round))
@@ -282,9 +432,15 @@ pub fn measure_step_overhead(settings: &OverheadSettings) -> Result<StepOverhead
         do_step_ns: median(do_step_costs),
         master_step_ns: median(master_costs),
         overhead_pct: overhead_percent(do_step_costs, native_costs),
-        overhead_pct_range: range(do_step_costs),
+        overhead_pct_range: range(do_step_costs, native_costs),
         master_overhead_pct: overhead_percent(master_costs, native_costs),
-        master_overhead_pct_range: range(master_costs),
+        master_overhead_pct_range: range(master_costs, native_costs),
+        track_native_ns: median(track_native_costs),
+        track_overhead_pct: overhead_percent(track_master_costs, track_native_costs),
+        track_overhead_pct_range: range(track_master_costs, track_native_costs),
+        track_native_full_ns: median(&track_full[0]),
+        track_master_overhead_pct: overhead_percent(&track_full[1], &track_full[0]),
+        track_master_overhead_pct_range: range(&track_full[1], &track_full[0]),
     })
 }
 

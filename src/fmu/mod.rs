@@ -85,7 +85,7 @@ use crate::vehicle::state::{State, STATE_COUNT, STATE_TABLE};
 
 use parameters::{
     is_tunable, FmuParameters, BOOLEAN_PARAMETERS, DEFAULT_RAIL_PROFILE, DEFAULT_WHEEL_PROFILE,
-    ENUMERATION_PARAMETERS, REAL_PARAMETERS, STRING_PARAMETERS,
+    ENUMERATION_PARAMETERS, INTEGER_PARAMETERS, REAL_PARAMETERS, STRING_PARAMETERS,
 };
 use variables::{
     AeroQuantity, Location, RailForce, WheelQuantity, WheelsetQuantity, DEFAULT_SPEED, LOCATIONS,
@@ -176,7 +176,7 @@ pub fn with_interface_table(readme: &str) -> Result<String, String> {
 /// Format version of the model part of a serialised FMU state: 3 since the track inputs are
 /// part of [`LOCATIONS`] and every input is written with its derivative; 2 wrote the inputs and parameters in the order of the list without
 /// them (version 1 wrote the parameters, then the inputs).
-const STATE_VERSION: u8 = 3;
+const STATE_VERSION: u8 = 4;
 
 /// Log category of the initialization report.
 const LOG_INITIALIZATION: &str = "logInitialization";
@@ -417,7 +417,9 @@ impl VehicleFmu {
 
     fn inputs_changed(&mut self) {
         if let Some(run) = &mut self.run {
-            run.diagnostics = OnceCell::new();
+            // `take`, not a new cell: an empty cell stays as it is (a master sets dozens of
+            // inputs each step), a filled one gives up its diagnostics once.
+            run.diagnostics.take();
         }
     }
 
@@ -753,6 +755,7 @@ impl CoSimModel for VehicleFmu {
             Some(Location::Enumeration(k) | Location::EnumerationNumber(k)) => {
                 Ok((ENUMERATION_PARAMETERS[k].get)(&self.parameters))
             }
+            Some(Location::Integer(k)) => Ok((INTEGER_PARAMETERS[k].get)(&self.parameters)),
             _ => Err(not_of_type(value_reference, "Integer or Enumeration")),
         }
     }
@@ -762,6 +765,14 @@ impl CoSimModel for VehicleFmu {
             Some(Location::Enumeration(k) | Location::EnumerationNumber(k)) => {
                 let entry = &ENUMERATION_PARAMETERS[k];
                 self.set_parameter(entry.name, |parameters| (entry.set)(parameters, value))
+            }
+            Some(Location::Integer(k)) => {
+                let entry = &INTEGER_PARAMETERS[k];
+                (entry.set)(
+                    &mut self.parameters,
+                    entry.check(value).map_err(ModelError::new)?,
+                );
+                Ok(())
             }
             _ => Err(not_of_type(value_reference, "Integer or Enumeration")),
         }
@@ -891,6 +902,7 @@ impl CoSimModel for VehicleFmu {
                 }
                 Location::Boolean(k) => out.put_bool((BOOLEAN_PARAMETERS[k].get)(&self.parameters)),
                 Location::String(k) => out.put_str((STRING_PARAMETERS[k].get)(&self.parameters)),
+                Location::Integer(k) => out.put_i32((INTEGER_PARAMETERS[k].get)(&self.parameters)),
                 // Computed from the state below, or the value of an enumeration above.
                 Location::State { .. }
                 | Location::Wheel { .. }
@@ -939,6 +951,13 @@ impl CoSimModel for VehicleFmu {
                 }
                 Location::String(k) => {
                     (STRING_PARAMETERS[k].set)(&mut self.parameters, &input.get_string()?);
+                }
+                Location::Integer(k) => {
+                    let entry = &INTEGER_PARAMETERS[k];
+                    let value = entry.check(input.get_i32()?).map_err(|problem| {
+                        ModelError::new(format!("the serialised state holds {problem}"))
+                    })?;
+                    (entry.set)(&mut self.parameters, value);
                 }
                 Location::State { .. }
                 | Location::Wheel { .. }

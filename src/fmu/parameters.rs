@@ -32,6 +32,7 @@ use crate::contact::pair::ProfilePair;
 use crate::contact::setup::{ContactModel, QuasiElasticParameters};
 use crate::contact::setup::{ContactSetup, MBENCH_UIC60_PROFILE_INCLINATION};
 use crate::contact::table::{TableRange, MAX_TABLE_HALF_WIDTH, MAX_TABLE_STEP, MIN_TABLE_STEP};
+use crate::irregularity::settings::{IrregularitySettings, IRREGULARITY_PARAMETERS};
 use crate::parameter_table::{real, Range, Real, Unit};
 use crate::simulation::{Integrator, MAX_RK4_STEP, MIN_RK4_STEP};
 use crate::solve::dopri::{
@@ -324,6 +325,9 @@ pub struct FmuParameters {
     /// Whether the run starts from the quasi-static curving state at the initial inputs
     /// (otherwise from the centred state); the disturbance is added in both cases.
     pub start_from_quasi_static: bool,
+    /// The rails' own irregularity (the design track by default), to which the track inputs
+    /// add; a measured file is relative to the resources directory.
+    pub irregularity: IrregularitySettings,
 }
 
 impl Default for FmuParameters {
@@ -352,6 +356,7 @@ impl Default for FmuParameters {
             integrator: IntegratorParameters::of(&configuration.integrator),
             disturbance: configuration.disturbance,
             start_from_quasi_static: true,
+            irregularity: configuration.irregularity,
         }
     }
 }
@@ -369,8 +374,7 @@ impl FmuParameters {
             },
             contact_table: self.contact_table,
             track: self.track.track(),
-            // The FMU's rails are the design track until its track inputs exist.
-            irregularity: Default::default(),
+            irregularity: self.irregularity.clone(),
             aero: AeroSettings {
                 model: self.aero.model(),
                 parameters: self.aero.parameters,
@@ -383,7 +387,8 @@ impl FmuParameters {
 
 /// A Real parameter of the FMU: the row that declares it, in the table of the record that holds
 /// its value (the vehicle's [`VEHICLE_PARAMETERS`], the disturbance's
-/// [`DISTURBANCE_PARAMETERS`], or [`RUN_PARAMETERS`] for the other parts of a run).
+/// [`DISTURBANCE_PARAMETERS`], the irregularity's [`IRREGULARITY_PARAMETERS`], or
+/// [`RUN_PARAMETERS`] for the other parts of a run).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RealParameter {
     /// [`VEHICLE_PARAMETERS`]`[k]`, a field of [`FmuParameters::vehicle`].
@@ -392,6 +397,8 @@ pub enum RealParameter {
     Run(usize),
     /// [`DISTURBANCE_PARAMETERS`]`[k]`, a field of [`FmuParameters::disturbance`].
     Disturbance(usize),
+    /// [`IRREGULARITY_PARAMETERS`]`[k]`, a field of [`FmuParameters::irregularity`].
+    Irregularity(usize),
 }
 
 /// The declaration fields that do not depend on the record.
@@ -416,6 +423,7 @@ impl RealParameter {
             RealParameter::Vehicle(k) => of(&VEHICLE_PARAMETERS[k]),
             RealParameter::Run(k) => of(&RUN_PARAMETERS[k]),
             RealParameter::Disturbance(k) => of(&DISTURBANCE_PARAMETERS[k]),
+            RealParameter::Irregularity(k) => of(&IRREGULARITY_PARAMETERS[k]),
         }
     }
 
@@ -459,6 +467,9 @@ impl RealParameter {
             RealParameter::Disturbance(k) => {
                 (DISTURBANCE_PARAMETERS[k].get)(&parameters.disturbance)
             }
+            RealParameter::Irregularity(k) => {
+                (IRREGULARITY_PARAMETERS[k].get)(&parameters.irregularity)
+            }
         }
     }
 
@@ -471,6 +482,9 @@ impl RealParameter {
             RealParameter::Run(k) => (RUN_PARAMETERS[k].set)(parameters, value),
             RealParameter::Disturbance(k) => {
                 (DISTURBANCE_PARAMETERS[k].set)(&mut parameters.disturbance, value)
+            }
+            RealParameter::Irregularity(k) => {
+                (IRREGULARITY_PARAMETERS[k].set)(&mut parameters.irregularity, value)
             }
         }
     }
@@ -515,6 +529,36 @@ pub struct StringParameter {
     pub get: fn(&FmuParameters) -> &str,
     /// Writes the value.
     pub set: fn(&mut FmuParameters, &str),
+}
+
+/// An Integer parameter of the registry (a count or a seed, not a choice).
+#[derive(Debug, Clone, Copy)]
+pub struct IntegerParameter {
+    /// Structured name.
+    pub name: &'static str,
+    /// What it counts or seeds.
+    pub description: &'static str,
+    /// Smallest and largest value accepted.
+    pub range: (i32, i32),
+    /// Reads the value.
+    pub get: fn(&FmuParameters) -> i32,
+    /// Writes the value (in range).
+    pub set: fn(&mut FmuParameters, i32),
+}
+
+impl IntegerParameter {
+    /// `value` if it lies in the range, else what is allowed.
+    pub fn check(&self, value: i32) -> Result<i32, String> {
+        let (low, high) = self.range;
+        if (low..=high).contains(&value) {
+            Ok(value)
+        } else {
+            Err(format!(
+                "{} = {value} is not allowed: values from {low} to {high}",
+                self.name
+            ))
+        }
+    }
 }
 
 /// One item of an enumeration type: value, name, description.
@@ -1134,11 +1178,13 @@ pub const RUN_PARAMETERS: &[Real<FmuParameters>] = &[
 ];
 
 /// Number of Real parameters.
-pub const REAL_PARAMETER_COUNT: usize =
-    VEHICLE_PARAMETERS.len() + RUN_PARAMETERS.len() + DISTURBANCE_PARAMETERS.len();
+pub const REAL_PARAMETER_COUNT: usize = VEHICLE_PARAMETERS.len()
+    + RUN_PARAMETERS.len()
+    + DISTURBANCE_PARAMETERS.len()
+    + IRREGULARITY_PARAMETERS.len();
 
 /// The Real parameters, in `<ModelVariables>` order: the vehicle's, the other parts of the run,
-/// the disturbance.
+/// the disturbance, the irregularity.
 pub const REAL_PARAMETERS: [RealParameter; REAL_PARAMETER_COUNT] = real_parameters();
 
 const fn real_parameters() -> [RealParameter; REAL_PARAMETER_COUNT] {
@@ -1159,6 +1205,12 @@ const fn real_parameters() -> [RealParameter; REAL_PARAMETER_COUNT] {
     k = 0;
     while k < DISTURBANCE_PARAMETERS.len() {
         out[n] = RealParameter::Disturbance(k);
+        n += 1;
+        k += 1;
+    }
+    k = 0;
+    while k < IRREGULARITY_PARAMETERS.len() {
+        out[n] = RealParameter::Irregularity(k);
         n += 1;
         k += 1;
     }
@@ -1251,8 +1303,18 @@ pub const BOOLEAN_PARAMETERS: [BooleanParameter; 2] = [
     },
 ];
 
-/// The String parameters: the four profiles.
-pub const STRING_PARAMETERS: [StringParameter; 4] = [
+/// The Integer parameters.
+pub const INTEGER_PARAMETERS: [IntegerParameter; 1] = [IntegerParameter {
+    name: "irregularity.seed",
+    description: "seed of the synthetic irregularity (irregularity.spectrum): the same seed gives the same track on any machine",
+    range: (0, i32::MAX),
+    // The FMU's range keeps the seed within i32.
+    get: |parameters| i32::try_from(parameters.irregularity.seed).unwrap_or(i32::MAX),
+    set: |parameters, value| parameters.irregularity.seed = value.unsigned_abs().into(),
+}];
+
+/// The String parameters: the four profiles and the irregularity's source.
+pub const STRING_PARAMETERS: [StringParameter; 6] = [
     StringParameter {
         name: "profiles.wheel_left",
         description: "left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (LMA, S1002, R-UIC519-A/B/H/I)",
@@ -1276,6 +1338,29 @@ pub const STRING_PARAMETERS: [StringParameter; 4] = [
         description: "right rail profile (as profiles.rail_left)",
         get: |parameters| &parameters.profiles.rail_right,
         set: |parameters, value| parameters.profiles.rail_right = value.to_string(),
+    },
+    StringParameter {
+        name: "irregularity.spectrum",
+        description: "the rails' own irregularity, synthetic from a named spectrum (german-low, german-high, fra-4, fra-5, fra-6) with irregularity.seed; empty: none (the design track, to which the track inputs add); excludes irregularity.file",
+        get: |parameters| parameters.irregularity.spectrum.as_deref().unwrap_or(""),
+        set: |parameters, value| {
+            parameters.irregularity.spectrum = (!value.is_empty()).then(|| value.to_string())
+        },
+    },
+    StringParameter {
+        name: "irregularity.file",
+        description: "the rails' own irregularity from a measured file (CSV, docs/irregularities.md), relative to the resources directory or absolute; empty: none; excludes irregularity.spectrum",
+        get: |parameters| {
+            parameters
+                .irregularity
+                .file
+                .as_deref()
+                .and_then(|file| file.to_str())
+                .unwrap_or("")
+        },
+        set: |parameters, value| {
+            parameters.irregularity.file = (!value.is_empty()).then(|| value.into())
+        },
     },
 ];
 
@@ -1356,5 +1441,37 @@ mod tests {
         assert_eq!(configuration.track, default.track);
         assert_eq!(configuration.integrator, default.integrator);
         assert_eq!(configuration.disturbance, default.disturbance);
+    }
+
+    #[test]
+    fn the_irregularity_parameters_reach_the_configuration() {
+        let mut parameters = FmuParameters::default();
+        assert!(parameters.configuration().irregularity.is_design_track());
+        let by_name = |name: &str| {
+            STRING_PARAMETERS
+                .iter()
+                .find(|entry| entry.name == name)
+                .unwrap()
+        };
+        (by_name("irregularity.spectrum").set)(&mut parameters, "fra-5");
+        let [seed] = INTEGER_PARAMETERS;
+        (seed.set)(&mut parameters, 42);
+        let length = REAL_PARAMETERS
+            .iter()
+            .find(|entry| entry.name() == "irregularity.length")
+            .unwrap();
+        length.set(&mut parameters, 1200.0);
+        let irregularity = parameters.configuration().irregularity;
+        assert_eq!(irregularity.spectrum.as_deref(), Some("fra-5"));
+        assert_eq!((irregularity.seed, irregularity.length), (42, 1200.0));
+        assert_eq!((seed.get)(&parameters), 42);
+        assert_eq!(seed.range, (0, i32::MAX));
+        // Empty strings name no source: the design track again.
+        (by_name("irregularity.spectrum").set)(&mut parameters, "");
+        assert_eq!((by_name("irregularity.spectrum").get)(&parameters), "");
+        (by_name("irregularity.file").set)(&mut parameters, "track.csv");
+        assert_eq!((by_name("irregularity.file").get)(&parameters), "track.csv");
+        (by_name("irregularity.file").set)(&mut parameters, "");
+        assert!(parameters.configuration().irregularity.is_design_track());
     }
 }

@@ -17,6 +17,7 @@
 //! | parameters | each enumeration again as an Integer (`track.kind_number`) | [`super::parameters`] |
 //! | inputs | the rails under each wheel, displacement and rate | [`RailQuantity`] |
 //! | outputs | the contact force of each wheel on its rail | [`RailForce`] |
+//! | parameters | Integer (`irregularity.seed`) | [`super::parameters`] |
 //!
 //! [`location`] maps a value reference to its [`Location`] and [`variable`] builds the table row
 //! of a location, so the run-time dispatch, the FMU state and `modelDescription.xml` cannot
@@ -26,7 +27,8 @@ use std::f64::consts::PI;
 
 use super::parameters::{is_tunable, RealParameter, BOOLEAN_PARAMETERS};
 use super::parameters::{
-    ENUMERATION_PARAMETERS, ENUMERATION_TYPES, REAL_PARAMETERS, STRING_PARAMETERS,
+    ENUMERATION_PARAMETERS, ENUMERATION_TYPES, INTEGER_PARAMETERS, REAL_PARAMETERS,
+    STRING_PARAMETERS,
 };
 use crate::fmi::model::{
     BaseUnit, EnumerationItem, EnumerationType, StartValue, UnitDefinition, Variable,
@@ -422,6 +424,8 @@ pub enum Location {
     Boolean(usize),
     /// [`STRING_PARAMETERS`]`[k]`.
     String(usize),
+    /// [`INTEGER_PARAMETERS`]`[k]`.
+    Integer(usize),
     /// [`ENUMERATION_PARAMETERS`]`[k]` as an Integer: its item value, for importers that skip
     /// Enumeration variables (libcosim of the Open Simulation Platform).
     EnumerationNumber(usize),
@@ -459,14 +463,16 @@ pub const VARIABLE_COUNT: usize = 2
     + BOOLEAN_PARAMETERS.len()
     + STRING_PARAMETERS.len()
     + RAIL_INPUT_COUNT
-    + RAIL_FORCE_COUNT;
+    + RAIL_FORCE_COUNT
+    + INTEGER_PARAMETERS.len();
 
 /// Every variable of the FMU by where its value lives; the value reference of `LOCATIONS[k]`
 /// is `k + 1` (value reference 0 is not used, so that a zero-initialised reference of a master
 /// names no variable). The order: the inputs, the output states, the local states, the wheel
 /// quantities (wheelset by wheelset, left then right), the wheelset quantities, the
 /// aerodynamic loads, the Real,
-/// enumeration, Boolean and String parameters, then the Integer twin of each enumeration.
+/// enumeration, Boolean and String parameters, the Integer twin of each enumeration, the rail
+/// inputs and forces of each wheel, then the Integer parameters.
 /// [`FmuState`](super::VehicleFmu) serialisation walks the same list.
 pub const LOCATIONS: [Location; VARIABLE_COUNT] = locations();
 
@@ -587,6 +593,12 @@ const fn locations() -> [Location; VARIABLE_COUNT] {
         }
         wheelset += 1;
     }
+    k = 0;
+    while k < INTEGER_PARAMETERS.len() {
+        out[n] = Location::Integer(k);
+        n += 1;
+        k += 1;
+    }
     assert!(n == VARIABLE_COUNT, "every variable has one location");
     out
 }
@@ -598,7 +610,7 @@ pub fn location(value_reference: u32) -> Option<Location> {
 }
 
 /// The value reference of `location`.
-fn value_reference_of(location: Location) -> u32 {
+pub(super) fn value_reference_of(location: Location) -> u32 {
     let index = LOCATIONS
         .iter()
         .position(|known| *known == location)
@@ -827,6 +839,16 @@ pub fn variable(
             Variable::string(entry.name, value_reference)
                 .parameter()
                 .start((entry.get)(defaults).to_string())
+                .description(entry.description)
+        }
+        Location::Integer(k) => {
+            let entry = &INTEGER_PARAMETERS[k];
+            let (low, high) = entry.range;
+            Variable::integer(entry.name, value_reference)
+                .parameter()
+                .start(StartValue::Integer((entry.get)(defaults)))
+                .min(f64::from(low))
+                .max(f64::from(high))
                 .description(entry.description)
         }
     }

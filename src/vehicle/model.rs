@@ -1026,7 +1026,7 @@ impl VehicleModel {
                 yaw: state[index::WHEELSET_PSI[i]],
                 yaw_rate: state[rate(index::WHEELSET_PSI[i])],
                 contact: &lookups[i].lookup,
-                creep_laws: creep_laws[i],
+                creep_laws: &creep_laws[i],
                 rails: &lookups[i].kinematics,
                 track: &body_track.points.wheelsets[i],
                 cant_trig: body_track.wheelsets[i],

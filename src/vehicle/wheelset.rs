@@ -121,7 +121,7 @@ pub(crate) struct WheelsetMotion<'a> {
     /// The contact at y_w.
     pub contact: &'a ContactLookup,
     /// The creep laws at y_w (left, right).
-    pub creep_laws: [CreepLaw; 2],
+    pub creep_laws: &'a [CreepLaw; 2],
     /// What the rails' irregularity adds to the kinematics (zero on the design track).
     pub rails: &'a RailKinematics,
     /// Track quantities at the wheelset.
