@@ -1011,7 +1011,12 @@ impl VehicleModel {
         let mut creep_laws = [[Default::default(); 2]; 4];
         let mut invalid = None;
         for (i, laws) in creep_laws.iter_mut().enumerate() {
-            match rails::creep_laws_on_rails(&self.contact, lookups[i].relative) {
+            // The design track's wheels sit at y_w: both laws from one bracket, inlined.
+            let found = match at.rails {
+                None => self.contact.creep_laws(state[index::WHEELSET_Y[i]]),
+                Some(_) => rails::creep_laws_on_rails(&self.contact, lookups[i].relative),
+            };
+            match found {
                 Ok(found) => *laws = found,
                 Err(sample) => {
                     invalid = Some((i, sample));
