@@ -54,38 +54,43 @@ pub const LENGTH_RANGE: (f64, f64) = (200.0, 100_000.0);
 /// The instability frequencies f0, Hz, a filter accepts.
 pub const FREQUENCY_RANGE: (f64, f64) = (0.2, 20.0);
 
-/// Checks a speed `value` (km/h) given as `name`.
-pub fn check_speed_kmh(name: &str, value: f64) -> Result<(), String> {
-    let (low, high) = SPEED_RANGE_KMH;
+/// `value` (in `unit`) given as `name` must be finite and within `(low, high)`; `why` follows
+/// the allowed range in the message.
+fn check_within(
+    name: &str,
+    value: f64,
+    (low, high): (f64, f64),
+    unit: &str,
+    why: &str,
+) -> Result<(), String> {
     if value.is_finite() && (low..=high).contains(&value) {
         Ok(())
     } else {
         Err(format!(
-            "{name}: {value} km/h must lie in {low}–{high} km/h"
+            "{name} {value} {unit} must lie in {low}–{high} {unit}{why}"
         ))
     }
+}
+
+/// Checks a speed `value` (km/h) given as `name`.
+pub fn check_speed_kmh(name: &str, value: f64) -> Result<(), String> {
+    check_within(&format!("{name}:"), value, SPEED_RANGE_KMH, "km/h", "")
 }
 
 /// Checks a run length `value` (m) given as `name`.
 pub fn check_length(name: &str, value: f64) -> Result<(), String> {
-    let (low, high) = LENGTH_RANGE;
-    if value.is_finite() && (low..=high).contains(&value) {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} {value} m must lie in {low}–{high} m (two windows of 100 m after the settling)"
-        ))
-    }
+    check_within(
+        name,
+        value,
+        LENGTH_RANGE,
+        "m",
+        " (two windows of 100 m after the settling)",
+    )
 }
 
 /// Checks an instability frequency `value` (Hz) given as `name`.
 pub fn check_frequency(name: &str, value: f64) -> Result<(), String> {
-    let (low, high) = FREQUENCY_RANGE;
-    if value.is_finite() && (low..=high).contains(&value) {
-        Ok(())
-    } else {
-        Err(format!("{name} {value} Hz must lie in {low}–{high} Hz"))
-    }
+    check_within(name, value, FREQUENCY_RANGE, "Hz", "")
 }
 
 /// (ΣY)rms,lim in N for the static wheelset load `wheelset_load` (2Q0) in N.

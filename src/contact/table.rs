@@ -748,26 +748,16 @@ impl Functions {
         for (k, (base, sigma)) in [(LEFT, 1.0), (RIGHT, -1.0)].into_iter().enumerate() {
             let (interval, t) = self.locate(displacements[k])?;
             let row = &self.coefficients[interval];
-            let value = |channel: usize| {
-                let [c0, c1, c2, c3] = row[channel];
-                c0 + t * (c1 + t * (c2 + t * c3))
-            };
             let end_arm = sigma * arm;
-            let [c0, c1, c2, c3] =
+            let end =
                 std::array::from_fn(|power| row[AXLE_HEIGHT][power] + end_arm * row[ROLL][power]);
+            let [_, c1, c2, c3] = end;
             wheels.ends[k] = [
-                c0 + t * (c1 + t * (c2 + t * c3)),
+                cubic(end, t),
                 c1 + t * (2.0 * c2 + 3.0 * t * c3),
                 2.0 * c2 + 6.0 * t * c3,
             ];
-            wheels.sides[k] = SideContact {
-                rolling_radius: value(base + RADIUS),
-                contact_angle: value(base + ANGLE),
-                wheel_position: value(base + WHEEL_POSITION),
-                rail_position: value(base + RAIL_POSITION),
-                wheel_curvature: value(base + WHEEL_CURVATURE),
-                rail_curvature: value(base + RAIL_CURVATURE),
-            };
+            wheels.sides[k] = side_contact(row, base, t);
         }
         Ok(wheels)
     }
@@ -777,22 +767,12 @@ impl Functions {
     fn lookup(&self, y: f64) -> Result<ContactLookup, OutOfTable> {
         let (interval, t) = self.locate(y)?;
         let row = &self.coefficients[interval];
-        let value = |channel: usize| {
-            let [c0, c1, c2, c3] = row[channel];
-            c0 + t * (c1 + t * (c2 + t * c3))
-        };
+        let value = |channel: usize| cubic(row[channel], t);
         let derivatives = |channel: usize| {
             let [_, c1, c2, c3] = row[channel];
             [c1 + t * (2.0 * c2 + 3.0 * t * c3), 2.0 * c2 + 6.0 * t * c3]
         };
-        let side = |base: usize| SideContact {
-            rolling_radius: value(base + RADIUS),
-            contact_angle: value(base + ANGLE),
-            wheel_position: value(base + WHEEL_POSITION),
-            rail_position: value(base + RAIL_POSITION),
-            wheel_curvature: value(base + WHEEL_CURVATURE),
-            rail_curvature: value(base + RAIL_CURVATURE),
-        };
+        let side = |base: usize| side_contact(row, base, t);
         Ok(ContactLookup {
             contact: WheelsetContact {
                 lateral_displacement: y,
@@ -804,6 +784,27 @@ impl Functions {
             roll_derivatives: derivatives(ROLL),
             height_derivatives: derivatives(AXLE_HEIGHT),
         })
+    }
+}
+
+/// The cubic `[c0, c1, c2, c3]` at offset `t` from its interval's start.
+#[inline(always)]
+fn cubic([c0, c1, c2, c3]: [f64; 4], t: f64) -> f64 {
+    c0 + t * (c1 + t * (c2 + t * c3))
+}
+
+/// One wheel's contact from the channels of `row` from `base` (`LEFT` or `RIGHT`) at offset
+/// `t`.
+#[inline(always)]
+fn side_contact(row: &[[f64; 4]; CHANNELS], base: usize, t: f64) -> SideContact {
+    let value = |channel: usize| cubic(row[channel], t);
+    SideContact {
+        rolling_radius: value(base + RADIUS),
+        contact_angle: value(base + ANGLE),
+        wheel_position: value(base + WHEEL_POSITION),
+        rail_position: value(base + RAIL_POSITION),
+        wheel_curvature: value(base + WHEEL_CURVATURE),
+        rail_curvature: value(base + RAIL_CURVATURE),
     }
 }
 
