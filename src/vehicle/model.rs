@@ -29,7 +29,8 @@ use super::parameters::{ParameterError, VehicleParameters};
 use super::rails::{self, ContactOnRails};
 use super::state::{index, State, STATE_COUNT, STATE_TABLE};
 use super::suspension::{
-    coordinate, curve_offsets, Coordinates, Suspension, COORDINATE_COUNT, SERIES_COUNT,
+    coordinate, curve_offsets, Coordinates, Suspension, SuspensionInputs, COORDINATE_COUNT,
+    SERIES_COUNT,
 };
 use super::wheel_rail::{InvalidSample, WheelRailContact};
 use super::wheelset::{
@@ -781,7 +782,13 @@ impl VehicleModel {
                         car_body: point,
                         frames: [point; 2],
                         wheelsets: [point; 4],
-                        wheelset_yaw_offsets: [0, 1, 2, 3].map(wheelset_yaw),
+                        // Written out, not `map`: the closure then stays inlined.
+                        wheelset_yaw_offsets: [
+                            wheelset_yaw(0),
+                            wheelset_yaw(1),
+                            wheelset_yaw(2),
+                            wheelset_yaw(3),
+                        ],
                         frame_yaw_offsets: frames.map(|frame| track.relative_tangent_yaw(frame, s)),
                     },
                     car_body: trig,
@@ -839,17 +846,16 @@ impl VehicleModel {
             track: &track,
             rails,
         };
-        let mut positions: Coordinates = [0.0; COORDINATE_COUNT];
-        let mut velocities: Coordinates = [0.0; COORDINATE_COUNT];
-        self.gather_coordinates(&at, lookups, &mut positions, &mut velocities)?;
+        let mut suspension_inputs = SuspensionInputs::zero();
+        self.gather_coordinates(&at, lookups, &mut suspension_inputs)?;
         let mut forces: Coordinates = [0.0; COORDINATE_COUNT];
-        let aero = self.body_accelerations(&at, &positions, &velocities, &mut forces, out);
+        let aero = self.body_accelerations(&at, &mut suspension_inputs, &mut forces, out);
         self.solve_wheelsets(&at, lookups, &forces, wheelsets, out)?;
         Ok(aero)
     }
 
     /// The generalised coordinates and velocities of every body (the suspension's order,
-    /// [`coordinate`]): each wheelset's lateral displacement and yaw from the state, its
+    /// [`coordinate`]), written straight into the suspension's `inputs`: each wheelset's lateral displacement and yaw from the state, its
     /// vertical displacement and roll from the contact table at that displacement, relative
     /// to the rails on an irregular track ([`rails::lookup_on_rails`]; written to `lookups`,
     /// which come in at their default: zero rail kinematics), the five coordinates of the
@@ -859,8 +865,7 @@ impl VehicleModel {
         &self,
         at: &EvaluationPoint<'_>,
         lookups: &mut [ContactOnRails; 4],
-        positions: &mut Coordinates,
-        velocities: &mut Coordinates,
+        inputs: &mut SuspensionInputs,
     ) -> Result<(), ModelFailure> {
         let (time, state) = (at.time, at.state);
         let centred_height = self.contact.centred_axle_height();
@@ -890,10 +895,12 @@ impl VehicleModel {
             }
             let (lookup, kinematics) = (&on_rails.lookup, &on_rails.kinematics);
             let base = coordinate::wheelset(i);
+            let positions = inputs.positions_mut();
             positions[base + coordinate::Y] = y;
             positions[base + coordinate::Z] = lookup.contact.axle_height - centred_height;
             positions[base + coordinate::PHI] = lookup.contact.roll;
             positions[base + coordinate::PSI] = state[index::WHEELSET_PSI[i]];
+            let velocities = inputs.body_velocities_mut();
             velocities[base + coordinate::Y] = y_rate;
             velocities[base + coordinate::Z] =
                 lookup.height_derivatives[0] * y_rate + kinematics.vertical_rate;
@@ -908,12 +915,12 @@ impl VehicleModel {
             (coordinate::CARBODY, index::CARBODY_Y),
         ];
         for (base, first) in bodies {
-            positions[base..base + 5].copy_from_slice(&state[first..first + 5]);
-            velocities[base..base + 5]
+            inputs.positions_mut()[base..base + 5].copy_from_slice(&state[first..first + 5]);
+            inputs.body_velocities_mut()[base..base + 5]
                 .copy_from_slice(&state[index::rate(first)..index::rate(first) + 5]);
         }
         let series = index::LATERAL_DAMPER[0];
-        positions[coordinate::SERIES..].copy_from_slice(&state[series..series + 6]);
+        inputs.positions_mut()[coordinate::SERIES..].copy_from_slice(&state[series..series + 6]);
         Ok(())
     }
 
@@ -925,8 +932,7 @@ impl VehicleModel {
     fn body_accelerations(
         &self,
         at: &EvaluationPoint<'_>,
-        positions: &Coordinates,
-        velocities: &Coordinates,
+        suspension_inputs: &mut SuspensionInputs,
         forces: &mut Coordinates,
         out: &mut State,
     ) -> AeroLoads {
@@ -943,14 +949,10 @@ impl VehicleModel {
             self.parameters.secondary.half_bogie_distance,
             self.parameters.primary.half_wheelbase,
         );
+        suspension_inputs.set_curve(&curve);
         let mut series_rates = [0.0; SERIES_COUNT];
-        self.suspension.forces_with_massless_series(
-            positions,
-            velocities,
-            &curve,
-            forces,
-            &mut series_rates,
-        );
+        self.suspension
+            .forces_with_massless_series(suspension_inputs, forces, &mut series_rates);
 
         let aero = self
             .aero
@@ -1024,7 +1026,7 @@ impl VehicleModel {
                 }
             }
         }
-        let motions: [WheelsetMotion<'_>; 4] = std::array::from_fn(|i| {
+        let motion = |i: usize| {
             let base = coordinate::wheelset(i);
             WheelsetMotion {
                 lateral_rate: state[rate(index::WHEELSET_Y[i])],
@@ -1044,7 +1046,9 @@ impl VehicleModel {
                     forces[base + coordinate::PSI],
                 ],
             }
-        });
+        };
+        // Written out, not `from_fn`: the closure then stays inlined.
+        let motions = [motion(0), motion(1), motion(2), motion(3)];
         let solved = invalid.map_or(4, |(i, _)| i);
         wheelset::solve_all(&self.wheelset, &motions[..solved], &mut wheelsets[..solved]).map_err(
             |(i, failure)| match failure {

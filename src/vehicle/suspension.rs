@@ -387,19 +387,48 @@ const PADDED_INPUT_COUNT: usize = MAP_INPUT_COUNT.next_power_of_two();
 // Every column fits a `u8`.
 const _: () = assert!(MAP_INPUT_COUNT <= 1 << u8::BITS);
 
-impl MasslessSeriesMap {
-    /// The input vector of the map.
+/// The input vector of the suspension's compiled map
+/// ([`Suspension::forces_with_massless_series`]): every
+/// position, the body velocities and the curve offsets, in that order. The equations of
+/// motion write the coordinates straight into it (no intermediate arrays to copy).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SuspensionInputs([f64; PADDED_INPUT_COUNT]);
+
+impl SuspensionInputs {
+    /// All inputs zero.
     #[inline]
-    fn inputs(
-        positions: &Coordinates,
-        velocities: &Coordinates,
-        curve: &CurveOffsets,
-    ) -> [f64; PADDED_INPUT_COUNT] {
-        let mut inputs = [0.0; PADDED_INPUT_COUNT];
-        inputs[..COORDINATE_COUNT].copy_from_slice(positions);
-        inputs[COORDINATE_COUNT..COORDINATE_COUNT + BODY_COORDINATE_COUNT]
+    pub fn zero() -> Self {
+        Self([0.0; PADDED_INPUT_COUNT])
+    }
+
+    /// The inputs of the positions `positions`, the velocities `velocities` (their series
+    /// entries are not inputs) and the curve offsets `curve`.
+    pub fn of(positions: &Coordinates, velocities: &Coordinates, curve: &CurveOffsets) -> Self {
+        let mut inputs = Self::zero();
+        inputs.positions_mut().copy_from_slice(positions);
+        inputs
+            .body_velocities_mut()
             .copy_from_slice(&velocities[..BODY_COORDINATE_COUNT]);
-        let offsets = &mut inputs[COORDINATE_COUNT + BODY_COORDINATE_COUNT..MAP_INPUT_COUNT];
+        inputs.set_curve(curve);
+        inputs
+    }
+
+    /// The generalised coordinates q (the suspension's order, [`coordinate`]).
+    #[inline]
+    pub fn positions_mut(&mut self) -> &mut [f64] {
+        &mut self.0[..COORDINATE_COUNT]
+    }
+
+    /// The rates q̇ of the body coordinates (those before [`coordinate::SERIES`]).
+    #[inline]
+    pub fn body_velocities_mut(&mut self) -> &mut [f64] {
+        &mut self.0[COORDINATE_COUNT..COORDINATE_COUNT + BODY_COORDINATE_COUNT]
+    }
+
+    /// The curve offsets of the connected pairs.
+    #[inline]
+    pub fn set_curve(&mut self, curve: &CurveOffsets) {
+        let offsets = &mut self.0[COORDINATE_COUNT + BODY_COORDINATE_COUNT..MAP_INPUT_COUNT];
         for (fields, pair) in offsets.chunks_exact_mut(OFFSET_FIELDS).zip(curve) {
             fields.copy_from_slice(&[
                 pair.lateral,
@@ -410,9 +439,10 @@ impl MasslessSeriesMap {
                 pair.roll_rate,
             ]);
         }
-        inputs
     }
+}
 
+impl MasslessSeriesMap {
     /// The curve offsets of the unit input `column` (counted from the first offset input).
     fn unit_offsets(column: usize) -> CurveOffsets {
         let mut curve = [PairOffsets::default(); PAIR_COUNT];
@@ -468,7 +498,7 @@ impl MasslessSeriesMap {
     }
 
     /// The outputs at `inputs`.
-    #[inline]
+    #[inline(always)]
     fn apply(&self, inputs: &[f64; PADDED_INPUT_COUNT]) -> [f64; MAP_OUTPUT_COUNT] {
         let mut outputs = [0.0; MAP_OUTPUT_COUNT];
         let term =
@@ -700,24 +730,21 @@ impl Suspension {
     }
 
     /// Generalized forces with the series points moving at their massless rates (the rates of
-    /// [`Suspension::series_rates`], written to `series_rates`): the equations of motion's
-    /// suspension forces. The series entries of `velocities` are ignored; the series entries
-    /// of `forces` are set to zero (the net force on a massless point).
+    /// [`Suspension::series_rates`], written to `series_rates`) at the coordinates, body
+    /// velocities and curve offsets `inputs`: the equations of motion's suspension forces.
+    /// The series entries of `forces` are set to zero (the net force on a massless point).
     ///
     /// Evaluated as one sparse linear map compiled from the elements at construction (see
     /// `MasslessSeriesMap`): about 320 multiplications instead of about 600 in a pass over
     /// every element.
-    #[inline]
+    #[inline(always)]
     pub fn forces_with_massless_series(
         &self,
-        positions: &Coordinates,
-        velocities: &Coordinates,
-        curve: &CurveOffsets,
+        inputs: &SuspensionInputs,
         forces: &mut Coordinates,
         series_rates: &mut [f64; SERIES_COUNT],
     ) {
-        let inputs = MasslessSeriesMap::inputs(positions, velocities, curve);
-        let outputs = self.massless.apply(&inputs);
+        let outputs = self.massless.apply(&inputs.0);
         forces[..BODY_COORDINATE_COUNT].copy_from_slice(&outputs[..BODY_COORDINATE_COUNT]);
         forces[BODY_COORDINATE_COUNT..].fill(0.0);
         series_rates.copy_from_slice(&outputs[BODY_COORDINATE_COUNT..]);
@@ -860,9 +887,7 @@ mod tests {
         let mut fused = [0.0; COORDINATE_COUNT];
         let mut fused_rates = [0.0; SERIES_COUNT];
         suspension.forces_with_massless_series(
-            &positions,
-            &velocities,
-            &curve,
+            &SuspensionInputs::of(&positions, &velocities, &curve),
             &mut fused,
             &mut fused_rates,
         );

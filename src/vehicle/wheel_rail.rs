@@ -427,7 +427,7 @@ impl WheelRailContact {
     /// The creep laws of the left and right contact at lateral displacement `y` (m), linear
     /// between the table samples (clamped to the end samples outside the table). Fails if a
     /// sample the interpolation needs has no Hertz contact.
-    #[inline]
+    #[inline(always)]
     pub fn creep_laws(&self, y: f64) -> Result<[CreepLaw; 2], InvalidSample> {
         let bracket = self.bracket(y);
         Ok([self.side_law(bracket, 0)?, self.side_law(bracket, 1)?])
