@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{3e4bc7e8-49ad-8ce5-99d4-9b8769045493}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{e4b98f2a-97e8-8c4d-a6c0-6851766604eb}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -572,29 +572,29 @@
     <ScalarVariable name="aero.yaw_moment" valueReference="108" description="M_z_wind: aerodynamic yaw moment about +z, + = nose to the left (A11)" causality="local" variability="continuous">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.lift" valueReference="178" description="C_L: lift coefficient, + = upwards (aero.case custom)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.coefficients.lift" valueReference="179" description="C_L: lift coefficient, + = upwards (aero.case custom)" causality="parameter" variability="fixed">
       <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.side" valueReference="179" description="C_C: side force coefficient, + = towards +y (aero.case custom)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.coefficients.side" valueReference="180" description="C_C: side force coefficient, + = towards +y (aero.case custom)" causality="parameter" variability="fixed">
       <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.roll" valueReference="180" description="C_Mx: roll moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.coefficients.roll" valueReference="181" description="C_Mx: roll moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
       <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.pitch" valueReference="181" description="C_My: pitch moment coefficient (aero.case custom)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.coefficients.pitch" valueReference="182" description="C_My: pitch moment coefficient (aero.case custom)" causality="parameter" variability="fixed">
       <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.coefficients.yaw" valueReference="182" description="C_Mz: yaw moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.coefficients.yaw" valueReference="183" description="C_Mz: yaw moment coefficient (aero.case custom; sign per aero.moment_signs)" causality="parameter" variability="fixed">
       <Real unit="1" min="-10.0" max="10.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.air_density" valueReference="183" description="rho: air density (Eq. (11))" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.air_density" valueReference="184" description="rho: air density (Eq. (11))" causality="parameter" variability="fixed">
       <Real unit="kg/m3" min="0.1" max="2.0" start="1.225"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.reference_area" valueReference="184" description="A: reference area of the coefficients (Eq. (11))" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.reference_area" valueReference="185" description="A: reference area of the coefficients (Eq. (11))" causality="parameter" variability="fixed">
       <Real unit="m2" min="0.01" max="100.0" start="10.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.reference_length" valueReference="185" description="L: reference length of the moment coefficients (Eq. (11))" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.01" max="100.0" start="3.0"/>
+    <ScalarVariable name="aero.reference_length" valueReference="186" description="L: reference length of the moment coefficients (Eq. (11))" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.001" max="100.0" start="3.0"/>
     </ScalarVariable>
     <ScalarVariable name="aero.case" valueReference="201" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11))" causality="parameter" variability="fixed">
       <Enumeration declaredType="AeroCase" start="8"/>
@@ -695,11 +695,11 @@
     <ScalarVariable name="track.entry_transition" valueReference="175" description="length of the entry transition (kind transition)" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="300.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.curve_length" valueReference="176" description="length of the circular curve (kind transition, track.curve_continues false)" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="500.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="track.exit_transition" valueReference="177" description="length of the exit transition (kind transition, track.curve_continues false)" causality="parameter" variability="fixed">
+    <ScalarVariable name="track.exit_transition" valueReference="176" description="length of the exit transition (kind transition, track.curve_continues false)" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="track.curve_length" valueReference="177" description="length of the circular curve (kind transition, track.curve_continues false)" causality="parameter" variability="fixed">
+      <Real unit="m" min="0.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="track.kind" valueReference="199" description="kind of track" causality="parameter" variability="fixed">
       <Enumeration declaredType="TrackKind" start="2"/>
@@ -884,7 +884,7 @@
     <ScalarVariable name="track.wheelset[4].right.force_z" valueReference="273" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator.step" valueReference="186" description="step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step" causality="parameter" variability="tunable">
+    <ScalarVariable name="integrator.step" valueReference="178" description="step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step" causality="parameter" variability="tunable">
       <Real unit="s" min="1e-6" max="0.1" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.relative_tolerance" valueReference="187" description="relative tolerance per state of the adaptive method" causality="parameter" variability="tunable">

@@ -10,6 +10,7 @@
 //! `M_y_wind`, `M_z_wind` of A8–A12. How the tabulated coefficients map onto these axes is set
 //! by [`MomentSignConvention`]; the choices and their sources are in `docs/track-and-aero.md`.
 
+use crate::parameter_table::{first_out_of_range, real, Range, Real};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -161,15 +162,8 @@ impl AeroCoefficients {
     }
 
     fn validate_in(&self, prefix: &str) -> Result<(), AeroError> {
-        let components = [
-            ("lift", self.lift),
-            ("side", self.side),
-            ("roll", self.roll),
-            ("pitch", self.pitch),
-            ("yaw", self.yaw),
-        ];
-        for (name, value) in components {
-            check_coefficient(|| format!("{prefix}{name}"), value)?;
+        for row in AERO_COEFFICIENT_PARAMETERS {
+            check_coefficient(|| format!("{prefix}{}", row.field()), (row.get)(self))?;
         }
         Ok(())
     }
@@ -191,13 +185,91 @@ impl AeroCoefficients {
 }
 
 fn check_coefficient(field: impl FnOnce() -> String, value: f64) -> Result<(), AeroError> {
-    check(
-        field,
-        value,
-        value.abs() <= MAX_COEFFICIENT_MAGNITUDE,
-        || format!("a finite coefficient with magnitude ≤ {MAX_COEFFICIENT_MAGNITUDE}"),
-    )
+    check(field, value, COEFFICIENT.admits(value), || {
+        format!("{COEFFICIENT} ({})", COEFFICIENT.reason)
+    })
 }
+
+/// An aerodynamic coefficient.
+const COEFFICIENT: Range = Range::between(
+    -MAX_COEFFICIENT_MAGNITUDE,
+    MAX_COEFFICIENT_MAGNITUDE,
+    "an aerodynamic coefficient of a railway vehicle",
+);
+
+/// The declaration of the constant coefficients (the FMU's `aero.coefficients.*`); every
+/// coefficient of the crosswind table is checked against the same range.
+pub const AERO_COEFFICIENT_PARAMETERS: &[Real<AeroCoefficients>] = &[
+    real!(
+        AeroCoefficients,
+        "aero.coefficients.lift",
+        One,
+        COEFFICIENT,
+        "C_L: lift coefficient, + = upwards (aero.case custom)",
+        lift
+    ),
+    real!(
+        AeroCoefficients,
+        "aero.coefficients.side",
+        One,
+        COEFFICIENT,
+        "C_C: side force coefficient, + = towards +y (aero.case custom)",
+        side
+    ),
+    real!(
+        AeroCoefficients,
+        "aero.coefficients.roll",
+        One,
+        COEFFICIENT,
+        "C_Mx: roll moment coefficient (aero.case custom; sign per aero.moment_signs)",
+        roll
+    ),
+    real!(
+        AeroCoefficients,
+        "aero.coefficients.pitch",
+        One,
+        COEFFICIENT,
+        "C_My: pitch moment coefficient (aero.case custom)",
+        pitch
+    ),
+    real!(
+        AeroCoefficients,
+        "aero.coefficients.yaw",
+        One,
+        COEFFICIENT,
+        "C_Mz: yaw moment coefficient (aero.case custom; sign per aero.moment_signs)",
+        yaw
+    ),
+];
+
+/// The declaration of the reference quantities of Eq. (11) (the FMU's `aero.air_density`,
+/// `aero.reference_area`, `aero.reference_length`; `aero.parameters.*` in a parameter file).
+pub const AERO_PARAMETERS: &[Real<AeroParameters>] = &[
+    real!(
+        AeroParameters,
+        "aero.air_density",
+        KilogramPerCubicMetre,
+        Range::between(0.1, 2.0, "air from high altitude to cold sea level"),
+        "rho: air density (Eq. (11))",
+        air_density
+    ),
+    real!(
+        AeroParameters,
+        "aero.reference_area",
+        SquareMetre,
+        Range::positive_up_to(100.0, "Eq. (11) needs A > 0; a car body's cross-section"),
+        "A: reference area of the coefficients (Eq. (11))",
+        reference_area
+    ),
+    real!(
+        AeroParameters,
+        "aero.reference_length",
+        Metre,
+        Range::positive_up_to(100.0, "Eq. (11) needs L > 0; a car body's length"),
+        "L: reference length of the moment coefficients (Eq. (11))",
+        reference_length
+    ),
+];
 
 /// How the roll and yaw moment coefficients map onto the body axes (x forward, y left, z up).
 /// Side force, lift and pitch moment map the same way under both conventions.
@@ -244,26 +316,16 @@ impl Default for AeroParameters {
 }
 
 impl AeroParameters {
-    /// Checks ρ ∈ [0.1, 2] kg/m³, A ∈ (0, 100] m², L ∈ (0, 100] m.
+    /// Checks ρ, A and L against [`AERO_PARAMETERS`].
     pub fn validate(&self) -> Result<(), AeroError> {
-        check(
-            || "air_density".to_string(),
-            self.air_density,
-            (0.1..=2.0).contains(&self.air_density),
-            || "an air density in [0.1, 2.0] kg/m³".to_string(),
-        )?;
-        check(
-            || "reference_area".to_string(),
-            self.reference_area,
-            self.reference_area > 0.0 && self.reference_area <= 100.0,
-            || "a reference area in (0, 100] m²".to_string(),
-        )?;
-        check(
-            || "reference_length".to_string(),
-            self.reference_length,
-            self.reference_length > 0.0 && self.reference_length <= 100.0,
-            || "a reference length in (0, 100] m".to_string(),
-        )
+        match first_out_of_range(AERO_PARAMETERS, self) {
+            None => Ok(()),
+            Some((row, value)) => Err(AeroError {
+                field: row.field().to_string(),
+                value,
+                allowed: row.allowed(),
+            }),
+        }
     }
 
     /// Eq. (11) for the given coefficients at train speed `train_speed` and crosswind speed

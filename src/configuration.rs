@@ -205,6 +205,7 @@ impl Configuration {
     pub fn validate(&self) -> Result<(), String> {
         self.vehicle.validate().map_err(|e| e.to_string())?;
         self.contact.validate().map_err(|e| e.to_string())?;
+        self.profiles.validate()?;
         self.wheelset_geometry
             .validate()
             .map_err(|e| e.to_string())?;

@@ -4,10 +4,11 @@
 //! defaults live in `Configuration::default` and are read through the accessor.
 //!
 //! Tables of [`Real`] rows are declared with [`real`] beside the records they describe (the
-//! vehicle in `vehicle::parameters`, the disturbance in `configuration`, the other parts of a
-//! run in `fmu::parameters`). From the rows come the validation ([`first_out_of_range`]), the
-//! FMU's parameter variables (their `unit`, `min`, `max`, `description`, start value) and the
-//! generated tables of `docs/parameters.md` ([`markdown_table`]).
+//! vehicle in `vehicle::parameters`, the contact material in `contact::material`, the curve in
+//! `track`, …). From the rows come the validation of each record ([`first_out_of_range`],
+//! [`check_record`]), the FMU's parameter variables (their `unit`, `min`, `max`,
+//! `description`, start value; `fmu::parameters` lists each table with the way to its record,
+//! a [`Within`]) and the generated tables of `docs/parameters.md` ([`markdown_table`]).
 
 use std::fmt;
 
@@ -218,18 +219,29 @@ impl Range {
     }
 }
 
+/// A number as the messages and the tables print it: plainly from 0.001 to 10⁷ (and 0), in
+/// scientific notation outside (`1e-6`, not `0.000001`; `1e-12`, not twenty-eight digits).
+pub fn number(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude.is_finite() && magnitude != 0.0 && !(1e-3..1e7).contains(&magnitude) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
+}
+
 impl fmt::Display for Range {
     /// `finite and > 0`, `finite and >= 0`, `finite (either sign)`, `finite, >= -0.2 and <= 0.2`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let lower = match self.lower {
             Bound::Unbounded => None,
-            Bound::Inclusive(low) => Some(format!(">= {low}")),
-            Bound::Exclusive(low) => Some(format!("> {low}")),
+            Bound::Inclusive(low) => Some(format!(">= {}", number(low))),
+            Bound::Exclusive(low) => Some(format!("> {}", number(low))),
         };
         let upper = match self.upper {
             Bound::Unbounded => None,
-            Bound::Inclusive(high) => Some(format!("<= {high}")),
-            Bound::Exclusive(high) => Some(format!("< {high}")),
+            Bound::Inclusive(high) => Some(format!("<= {}", number(high))),
+            Bound::Exclusive(high) => Some(format!("< {}", number(high))),
         };
         match (lower, upper) {
             (None, None) => f.write_str("finite (either sign)"),
@@ -242,8 +254,10 @@ impl fmt::Display for Range {
 /// The declaration of a Real parameter stored in a record of type `T`.
 #[derive(Debug)]
 pub struct Real<T: 'static> {
-    /// Path in the parameter file, which is also the FMU variable's name, e.g.
-    /// `vehicle.wheelset.roll_inertia`.
+    /// The FMU variable's name, e.g. `vehicle.wheelset.roll_inertia`, which is also the path
+    /// in the parameter file, except where a parameter file nests a record deeper than the
+    /// FMU's flat names (`aero.parameters.air_density`, `integrator.tolerances.max_step`, the
+    /// curve of a transition under `track.curve`): the field's name is the same there.
     pub path: &'static str,
     /// Unit.
     pub unit: Unit,
@@ -284,11 +298,117 @@ pub fn first_out_of_range<T>(
         .find(|(row, value)| !row.range.admits(*value))
 }
 
+impl<T> Real<T> {
+    /// The field's name in its record: the last segment of the path (`air_density` of
+    /// `aero.air_density`). A record of the run's other parts can sit at different depths of a
+    /// parameter file and of the FMU's names, so its own validation names the field.
+    pub fn field(&self) -> &'static str {
+        self.path.rsplit('.').next().unwrap_or(self.path)
+    }
+
+    /// What is allowed, with the unit and the reason: `finite and > 0 Pa (a modulus of
+    /// elasticity)`.
+    pub fn allowed(&self) -> String {
+        match self.unit {
+            Unit::One => format!("{} ({})", self.range, self.range.reason),
+            unit => format!("{} {unit} ({})", self.range, self.range.reason),
+        }
+    }
+}
+
+/// Checks `record` against its `rows`; the message of the first value outside its range names
+/// the field ([`Real::field`]), the value, what is allowed and why.
+pub fn check_record<T>(rows: &'static [Real<T>], record: &T) -> Result<(), String> {
+    match first_out_of_range(rows, record) {
+        None => Ok(()),
+        Some((row, value)) => Err(out_of_range_message(
+            row.field(),
+            value,
+            row.unit,
+            &row.range,
+        )),
+    }
+}
+
+/// The rows of a record of type `T` that is a part of `P` (the vehicle, the contact material,
+/// the curve, … of the FMU's parameters), with the way to the part.
+pub struct Within<P: 'static, T: 'static> {
+    /// The record's rows.
+    pub rows: &'static [Real<T>],
+    /// The part in `P`.
+    pub part: fn(&P) -> &T,
+    /// The part in `P`, to write.
+    pub part_mut: fn(&mut P) -> &mut T,
+}
+
+/// A table of Real rows read and written in a `P`, whatever record they are declared on.
+pub trait RealRows<P> {
+    /// Row `k`.
+    fn row(&self, k: usize) -> Declaration;
+    /// The value of row `k` in `parameters`.
+    fn get(&self, k: usize, parameters: &P) -> f64;
+    /// Writes the value of row `k` in `parameters`.
+    fn set(&self, k: usize, parameters: &mut P, value: f64);
+}
+
+/// What a row declares, apart from how its value is read and written.
+#[derive(Debug, Clone, Copy)]
+pub struct Declaration {
+    /// Path, the FMU variable's name.
+    pub path: &'static str,
+    /// Unit.
+    pub unit: Unit,
+    /// Allowed values.
+    pub range: Range,
+    /// Symbol and meaning.
+    pub description: &'static str,
+}
+
+impl<P, T> RealRows<P> for Within<P, T> {
+    fn row(&self, k: usize) -> Declaration {
+        let row = &self.rows[k];
+        Declaration {
+            path: row.path,
+            unit: row.unit,
+            range: row.range,
+            description: row.description,
+        }
+    }
+
+    fn get(&self, k: usize, parameters: &P) -> f64 {
+        (self.rows[k].get)((self.part)(parameters))
+    }
+
+    fn set(&self, k: usize, parameters: &mut P, value: f64) {
+        (self.rows[k].set)((self.part_mut)(parameters), value)
+    }
+}
+
+/// A table of rows of `P` and its length (known when the table is declared, so that the FMU's
+/// variable list is a constant).
+pub struct Section<P: 'static> {
+    /// Number of rows.
+    pub len: usize,
+    /// The rows.
+    pub rows: &'static dyn RealRows<P>,
+}
+
+impl<P> Section<P> {
+    /// The section of `within`'s rows.
+    pub const fn new<T>(within: &'static Within<P, T>) -> Self {
+        Self {
+            len: within.rows.len(),
+            rows: within,
+        }
+    }
+}
+
 /// A value outside its declared range: the message names the path, the value, the unit, what is
 /// allowed and why.
 pub fn out_of_range_message(path: &str, value: f64, unit: Unit, range: &Range) -> String {
     format!(
-        "`{path}` = {value} {unit} is not allowed: it must be {range} ({})",
+        "`{path}` = {} {unit} is not allowed: it must be {range} ({})",
+        number(value),
         range.reason
     )
 }
@@ -370,5 +490,11 @@ mod tests {
             Range::between(-0.01, 0.01, "").to_string(),
             "finite, >= -0.01 and <= 0.01"
         );
+        assert_eq!(
+            Range::between(1e-6, 1e7, "").to_string(),
+            "finite, >= 1e-6 and <= 1e7"
+        );
+        assert_eq!(number(-1e-12), "-1e-12");
+        assert_eq!(number(0.0), "0");
     }
 }

@@ -4,6 +4,7 @@
 //! [`Simulation`], so that they give the same numbers for the same input samples.
 
 use crate::motion::{linearised_matrix, HeldInputs, RampedInputs};
+use crate::parameter_table::{out_of_range_message, Range, Unit};
 use crate::solve::dopri::{self, Controller, Tolerances};
 use crate::solve::{rk4, IntegrationError};
 use crate::vehicle::model::{InputRates, Inputs, ModelFailure, VehicleModel};
@@ -47,6 +48,12 @@ impl Default for Integrator {
 pub const MIN_RK4_STEP: f64 = 1e-6;
 /// Largest RK4 step, s: beyond 0.1 s the step skips the hunting period itself (~0.1–0.5 s).
 pub const MAX_RK4_STEP: f64 = 0.1;
+/// The RK4 step's range (the FMU's `integrator.step`).
+pub const RK4_STEP: Range = Range::between(
+    MIN_RK4_STEP,
+    MAX_RK4_STEP,
+    "a step the RK4 method stays stable with (the paper: 0.001 s)",
+);
 /// Most integrator steps one advance (one communication step, one output interval) may take.
 /// One RK4 step of the vehicle costs about 5 µs (four right-hand sides of 1.3 µs, `railhunt
 /// bench`), a Dormand–Prince step about 9 µs: a million steps return within seconds, so a call
@@ -58,12 +65,10 @@ impl Integrator {
     pub fn validate(&self) -> Result<(), String> {
         match self {
             Integrator::Rk4 { step } => {
-                if step.is_finite() && (MIN_RK4_STEP..=MAX_RK4_STEP).contains(step) {
+                if RK4_STEP.admits(*step) {
                     Ok(())
                 } else {
-                    Err(format!(
-                        "the RK4 step {step} s must lie in [{MIN_RK4_STEP:e}, {MAX_RK4_STEP}] s (the paper uses 0.001 s)"
-                    ))
+                    Err(out_of_range_message("step", *step, Unit::Second, &RK4_STEP))
                 }
             }
             Integrator::DormandPrince { tolerances } => tolerances.validate(),

@@ -17,6 +17,7 @@
 //! * The heading θ(s) = ∫ κ ds is the angle through which the track tangent has turned to the
 //!   right since s = 0; the yaw angle of the tangent about +z is −θ.
 
+use crate::parameter_table::{first_out_of_range, real, Range, Real};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -85,11 +86,87 @@ fn check(
     }
 }
 
-fn check_length(field: &'static str, value: f64) -> Result<(), TrackError> {
-    check(field, value, value.is_finite() && value >= 0.0, || {
-        "a finite length ≥ 0 m".to_string()
-    })
+/// Checks `record` against `rows`, as a [`TrackError`] naming the field.
+fn check_rows<T>(rows: &'static [Real<T>], record: &T) -> Result<(), TrackError> {
+    match first_out_of_range(rows, record) {
+        None => Ok(()),
+        Some((row, value)) => Err(TrackError {
+            field: row.field(),
+            value,
+            allowed: row.allowed(),
+        }),
+    }
 }
+
+/// A length along the track.
+pub const LENGTH: Range = Range::non_negative("a length along the track");
+
+/// The declaration of the circular curve (the FMU's `track.radius`, `track.superelevation`,
+/// `track.rail_centre_distance`).
+pub const CURVE_PARAMETERS: &[Real<CurveGeometry>] = &[
+    real!(
+        CurveGeometry,
+        "track.radius",
+        Metre,
+        Range::finite("either sign; |R| >= 100 m is checked with the kind of track"),
+        "R: signed curve radius, + = curve to the right, |R| >= 100 m (kinds circular, transition)",
+        radius
+    ),
+    real!(
+        CurveGeometry,
+        "track.superelevation",
+        Metre,
+        Range::between(
+            -MAX_SUPERELEVATION,
+            MAX_SUPERELEVATION,
+            "a railway's superelevation"
+        ),
+        "h: height of the outer rail above the inner rail",
+        superelevation
+    ),
+    real!(
+        CurveGeometry,
+        "track.rail_centre_distance",
+        Metre,
+        Range::between(
+            MIN_RAIL_CENTRE_DISTANCE,
+            MAX_RAIL_CENTRE_DISTANCE,
+            "the rail centres of a railway gauge (narrow to broad)"
+        ),
+        "2 d0: distance between the rail centres over which the superelevation is measured",
+        rail_centre_distance
+    ),
+];
+
+/// The declaration of the lengths of a curve's layout (the FMU's `track.lead_in`,
+/// `track.entry_transition`, `track.exit_transition`; the curve's own length, optional in a
+/// layout, is the FMU's `track.curve_length`).
+pub const LAYOUT_PARAMETERS: &[Real<CurveLayout>] = &[
+    real!(
+        CurveLayout,
+        "track.lead_in",
+        Metre,
+        LENGTH,
+        "straight from s = 0 to the entry transition (kind transition)",
+        lead_in
+    ),
+    real!(
+        CurveLayout,
+        "track.entry_transition",
+        Metre,
+        LENGTH,
+        "length of the entry transition (kind transition)",
+        entry_transition
+    ),
+    real!(
+        CurveLayout,
+        "track.exit_transition",
+        Metre,
+        LENGTH,
+        "length of the exit transition (kind transition, track.curve_continues false)",
+        exit_transition
+    ),
+];
 
 fn default_rail_centre_distance() -> f64 {
     DEFAULT_RAIL_CENTRE_DISTANCE
@@ -121,9 +198,7 @@ impl CurveGeometry {
         Ok(curve)
     }
 
-    /// Checks the ranges: finite `|radius| ≥` [`MIN_CURVE_RADIUS`],
-    /// `|superelevation| ≤` [`MAX_SUPERELEVATION`], rail-centre distance within
-    /// [[`MIN_RAIL_CENTRE_DISTANCE`], [`MAX_RAIL_CENTRE_DISTANCE`]].
+    /// Checks `|radius| ≥` [`MIN_CURVE_RADIUS`] and the ranges of [`CURVE_PARAMETERS`].
     pub fn validate(&self) -> Result<(), TrackError> {
         check(
             "radius",
@@ -136,29 +211,7 @@ impl CurveGeometry {
                 )
             },
         )?;
-        check(
-            "superelevation",
-            self.superelevation,
-            self.superelevation.abs() <= MAX_SUPERELEVATION,
-            || {
-                format!(
-                    "|superelevation| ≤ {MAX_SUPERELEVATION} m (height of the outer rail above the \
-                     inner rail)"
-                )
-            },
-        )?;
-        check(
-            "rail_centre_distance",
-            self.rail_centre_distance,
-            (MIN_RAIL_CENTRE_DISTANCE..=MAX_RAIL_CENTRE_DISTANCE)
-                .contains(&self.rail_centre_distance),
-            || {
-                format!(
-                    "a distance between the rail centres in [{MIN_RAIL_CENTRE_DISTANCE}, \
-                     {MAX_RAIL_CENTRE_DISTANCE}] m"
-                )
-            },
-        )
+        check_rows(CURVE_PARAMETERS, self)
     }
 
     /// Signed curvature 1/R of the circular curve (1/m).
@@ -283,15 +336,17 @@ struct RampSample {
 }
 
 impl CurveLayout {
-    /// Checks the curve and that all lengths are finite and ≥ 0.
+    /// Checks the curve, the lengths of [`LAYOUT_PARAMETERS`] and the curve's length against
+    /// [`LENGTH`].
     pub fn validate(&self) -> Result<(), TrackError> {
         self.curve.validate()?;
-        check_length("lead_in", self.lead_in)?;
-        check_length("entry_transition", self.entry_transition)?;
-        if let Some(length) = self.curve_length {
-            check_length("curve_length", length)?;
+        check_rows(LAYOUT_PARAMETERS, self)?;
+        match self.curve_length {
+            Some(length) => check("curve_length", length, LENGTH.admits(length), || {
+                format!("{LENGTH} m ({})", LENGTH.reason)
+            }),
+            None => Ok(()),
         }
-        check_length("exit_transition", self.exit_transition)
     }
 
     fn ramp(&self, s: f64) -> RampSample {

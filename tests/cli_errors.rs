@@ -122,9 +122,12 @@ fn a_contact_table_step_or_a_run_beyond_the_limits_is_refused_before_any_work() 
     let out = scratch("limits");
     let out = out.to_str().unwrap();
     let (ok, stderr) = railhunt(&["contact", "--step", "1e-9", "--out", out]);
-    assert!(!ok && stderr.contains("contact table step"), "{stderr}");
+    assert!(
+        !ok && stderr.contains("contact table") && stderr.contains("`step` = "),
+        "{stderr}"
+    );
     let (ok, stderr) = railhunt(&["contact", "--range", "1e9", "--out", out]);
-    assert!(!ok && stderr.contains("half width"), "{stderr}");
+    assert!(!ok && stderr.contains("`half_width`"), "{stderr}");
     let (ok, stderr) = railhunt(&[
         "simulate",
         "--duration",
@@ -149,7 +152,10 @@ fn a_contact_table_step_or_a_run_beyond_the_limits_is_refused_before_any_work() 
         "--out",
         out,
     ]);
-    assert!(!ok && stderr.contains("contact table step"), "{stderr}");
+    assert!(
+        !ok && stderr.contains("contact table") && stderr.contains("`step` = "),
+        "{stderr}"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

@@ -605,7 +605,7 @@ fn the_contact_model_is_configured_with_defaults_and_checked() {
             ..ContactSetup::european()
         };
         let message = setup.validate().expect_err("invalid").to_string();
-        assert!(message.contains("allowed range"), "{message}");
+        assert!(message.contains("is not allowed: it must be"), "{message}");
     }
     // A rigid solver has no quasi-elastic solution, and says so.
     let solver = s1002_solver(&rigid(ContactSetup::european()));

@@ -352,7 +352,11 @@ fn material_and_friction_validation() {
     let mut p = ContactParameters::default();
     assert!(p.validate().is_ok());
     p.friction_coefficient = 0.0;
-    assert!(p.validate().unwrap_err().to_string().contains("(0, 1]"));
+    assert!(p
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains("> 0 and <= 1"));
     p.friction_coefficient = 1.2;
     assert!(p.validate().is_err());
     p = ContactParameters::default();
@@ -360,14 +364,18 @@ fn material_and_friction_validation() {
     assert!(p.validate().unwrap_err().to_string().contains("> 0"));
     p = ContactParameters::default();
     p.material.poisson_ratio = 0.5;
-    assert!(p.validate().unwrap_err().to_string().contains("[0, 0.5)"));
+    assert!(p
+        .validate()
+        .unwrap_err()
+        .to_string()
+        .contains(">= 0 and <= 0.4999"));
     p = ContactParameters::default();
     p.material.shear_modulus_pa = 0.0;
     assert!(p
         .validate()
         .unwrap_err()
         .to_string()
-        .contains("shear_modulus_pa"));
+        .contains("shear_modulus"));
 }
 
 #[test]

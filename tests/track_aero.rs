@@ -348,12 +348,12 @@ fn validation_names_the_field_and_the_allowed_range() {
     expect_error(
         Track::with_entry(-1.0, 100.0, 6000.0, 0.06),
         "lead_in",
-        "≥ 0",
+        ">= 0 m",
     );
     expect_error(
         Track::with_entry(0.0, f64::NAN, 6000.0, 0.06),
         "entry_transition",
-        "≥ 0",
+        ">= 0 m",
     );
     let mut layout = CurveLayout {
         curve: CurveGeometry::new(6000.0, 0.06).expect("valid"),
@@ -366,13 +366,13 @@ fn validation_names_the_field_and_the_allowed_range() {
     expect_error(Track::with_layout(layout), "curve_length", "finite");
     layout.curve_length = Some(10.0);
     layout.exit_transition = -3.0;
-    expect_error(Track::with_layout(layout), "exit_transition", "≥ 0");
+    expect_error(Track::with_layout(layout), "exit_transition", ">= 0 m");
     layout.exit_transition = 3.0;
     layout.curve.rail_centre_distance = 0.1;
     expect_error(
         Track::with_layout(layout),
         "rail_centre_distance",
-        "[0.5, 2] m",
+        ">= 0.5 and <= 2 m",
     );
     layout.curve.rail_centre_distance = DEFAULT_RAIL_CENTRE_DISTANCE;
     assert!(Track::with_layout(layout).is_ok());
@@ -737,7 +737,7 @@ fn aero_validation_names_the_field_and_the_allowed_range() {
     };
     let error = bad_density.validate().expect_err("rejected");
     assert_eq!(error.field, "air_density");
-    assert!(error.to_string().contains("[0.1, 2.0] kg/m³"));
+    assert!(error.to_string().contains(">= 0.1 and <= 2 kg/m³"));
     let bad_area = AeroParameters {
         reference_area: f64::NAN,
         ..AeroParameters::default()
@@ -754,7 +754,7 @@ fn aero_validation_names_the_field_and_the_allowed_range() {
         .validate()
         .expect_err("rejected")
         .to_string()
-        .contains("(0, 100] m"));
+        .contains("> 0 and <= 100 m"));
     assert!(AeroParameters::default().validate().is_ok());
 
     let mut table = CrosswindTable::paper_table2();

@@ -20,7 +20,8 @@ use serde::{Deserialize, Serialize};
 
 use super::hertz::{ContactEllipse, HertzShape, RelativeCurvatures};
 use super::kalker::KalkerTable;
-use super::material::{ContactError, ContactMaterial};
+use super::material::{check_rows, ContactError, ContactMaterial};
+use crate::parameter_table::{real, Range, Real};
 
 /// Upper bound applied to the normal load inside [`CreepShape::coefficients`] and
 /// [`CreepShape::forces`], N.
@@ -61,19 +62,23 @@ pub struct ContactParameters {
 }
 
 impl ContactParameters {
-    /// Checks the material ([`ContactMaterial::validate`]) and 0 < μ ≤ 1.
+    /// Checks the material ([`ContactMaterial::validate`]) and the friction coefficient
+    /// ([`FRICTION_PARAMETERS`]).
     pub fn validate(&self) -> Result<(), ContactError> {
         self.material.validate()?;
-        if !(self.friction_coefficient > 0.0 && self.friction_coefficient <= 1.0) {
-            return Err(ContactError::InvalidParameter {
-                name: "friction_coefficient",
-                value: self.friction_coefficient,
-                allowed: "must lie in (0, 1] (dry steel on steel: 0.3-0.5)",
-            });
-        }
-        Ok(())
+        check_rows(FRICTION_PARAMETERS, self)
     }
 }
+
+/// The declaration of the friction coefficient (the FMU's `contact.friction_coefficient`).
+pub const FRICTION_PARAMETERS: &[Real<ContactParameters>] = &[real!(
+    ContactParameters,
+    "contact.friction_coefficient",
+    One,
+    Range::positive_up_to(1.0, "a friction coefficient (dry steel on steel 0.3-0.5)"),
+    "f: wheel-rail friction coefficient (Eq. (7)), in (0, 1]",
+    friction_coefficient
+)];
 
 impl Default for ContactParameters {
     /// Steel ([`ContactMaterial::steel`]) with μ = 0.3 (see the type's docs).
@@ -314,7 +319,8 @@ impl CreepShape {
                 value: material.young_modulus_pa,
                 allowed: "together with shear_modulus_pa and the curvatures it gives creep \
                           coefficients beyond 1e147 N: use physical material constants \
-                          (steel E = 2.1e11 Pa, G = 8.08e10 Pa)",
+                          (steel E = 2.1e11 Pa, G = 8.08e10 Pa)"
+                    .into(),
             });
         }
         Ok(shape)

@@ -97,28 +97,28 @@ impl RelativeCurvatures {
             return Err(ContactError::InvalidParameter {
                 name: "rolling_radius_m",
                 value: rolling_radius_m,
-                allowed: "must be finite and > 0 m",
+                allowed: "must be finite and > 0 m".into(),
             });
         }
         if contact_angle_rad.is_nan() || contact_angle_rad.abs() >= std::f64::consts::FRAC_PI_2 {
             return Err(ContactError::InvalidParameter {
                 name: "contact_angle_rad",
                 value: contact_angle_rad,
-                allowed: "must lie in (-pi/2, pi/2) rad",
+                allowed: "must lie in (-pi/2, pi/2) rad".into(),
             });
         }
         if !wheel_transverse_curvature.is_finite() {
             return Err(ContactError::InvalidParameter {
                 name: "wheel_transverse_curvature",
                 value: wheel_transverse_curvature,
-                allowed: "must be finite (1/m; negative for a concave profile)",
+                allowed: "must be finite (1/m; negative for a concave profile)".into(),
             });
         }
         if !rail_transverse_curvature.is_finite() {
             return Err(ContactError::InvalidParameter {
                 name: "rail_transverse_curvature",
                 value: rail_transverse_curvature,
-                allowed: "must be finite (1/m; positive for a convex rail head)",
+                allowed: "must be finite (1/m; positive for a convex rail head)".into(),
             });
         }
         Ok(Self {
@@ -168,14 +168,14 @@ impl HertzShape {
             return Err(ContactError::InvalidParameter {
                 name: "longitudinal curvature A",
                 value: longitudinal,
-                allowed: "must be finite and > 0 1/m (A = cos(delta)/(2 R_w))",
+                allowed: "must be finite and > 0 1/m (A = cos(delta)/(2 R_w))".into(),
             });
         }
         if !curvatures.lateral.is_finite() {
             return Err(ContactError::InvalidParameter {
                 name: "lateral curvature B",
                 value: curvatures.lateral,
-                allowed: "must be finite 1/m",
+                allowed: "must be finite 1/m".into(),
             });
         }
         let minimum_lateral = longitudinal / CONFORMAL_CURVATURE_RATIO_LIMIT;
@@ -186,7 +186,7 @@ impl HertzShape {
             return Err(ContactError::InvalidParameter {
                 name: "curvature ratio max(A,B)/min(A,B)",
                 value: ratio,
-                allowed: "must be <= 1e8 (beyond it the contact is a line contact)",
+                allowed: "must be <= 1e8 (beyond it the contact is a line contact)".into(),
             });
         }
         let (major_factor, minor_factor) = ellipse_factors(ratio);
@@ -198,7 +198,8 @@ impl HertzShape {
                 name: "young_modulus_pa",
                 value: material.young_modulus_pa,
                 allowed: "together with the curvature sum A+B it gives no finite contact size: \
-                          use a physical Young's modulus (steel 2.1e11 Pa)",
+                          use a physical Young's modulus (steel 2.1e11 Pa)"
+                    .into(),
             });
         }
         Ok(Self {

@@ -75,7 +75,7 @@ impl KalkerTable {
             return Err(ContactError::InvalidParameter {
                 name: "poisson_ratio",
                 value: poisson_ratio,
-                allowed: "must lie in [0, 0.5) for the Kalker table (steel: 0.3)",
+                allowed: "must lie in [0, 0.5) for the Kalker table (steel: 0.3)".into(),
             });
         }
         let raw = parse_table(TABLE_TEXT)?;

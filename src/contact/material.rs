@@ -7,6 +7,8 @@ use std::fmt;
 
 use serde::{Deserialize, Serialize};
 
+use crate::parameter_table::{first_out_of_range, real, Range, Real};
+
 /// An invalid contact parameter or table, with what was wrong and what is allowed.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ContactError {
@@ -17,7 +19,7 @@ pub enum ContactError {
         /// The rejected value.
         value: f64,
         /// The allowed range, in words.
-        allowed: &'static str,
+        allowed: String,
     },
     /// An embedded data table could not be read.
     CorruptTable {
@@ -71,12 +73,14 @@ impl std::error::Error for ContactError {}
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ContactMaterial {
-    /// Young's modulus E, Pa.
+    /// Young's modulus E, Pa (`young_modulus`, the FMU's name, is read too).
+    #[serde(alias = "young_modulus")]
     pub young_modulus_pa: f64,
     /// Poisson's ratio ν (σ in the paper's Eq. (4)).
     pub poisson_ratio: f64,
     /// Shear modulus G, Pa (paper Eq. (4)). Kept separate from E and ν as in the paper; for an
-    /// isotropic solid it equals E / (2(1 + ν)).
+    /// isotropic solid it equals E / (2(1 + ν)). `shear_modulus`, the FMU's name, is read too.
+    #[serde(alias = "shear_modulus")]
     pub shear_modulus_pa: f64,
 }
 
@@ -92,32 +96,62 @@ impl ContactMaterial {
         }
     }
 
-    /// Checks E > 0, 0 ≤ ν < 0.5 and G > 0 (all finite).
+    /// Checks every constant against [`MATERIAL_PARAMETERS`].
     pub fn validate(&self) -> Result<(), ContactError> {
-        if !(self.young_modulus_pa.is_finite() && self.young_modulus_pa > 0.0) {
-            return Err(ContactError::InvalidParameter {
-                name: "young_modulus_pa",
-                value: self.young_modulus_pa,
-                allowed: "must be finite and > 0 Pa (steel: 2.1e11)",
-            });
-        }
-        if !(self.poisson_ratio >= 0.0 && self.poisson_ratio < 0.5) {
-            return Err(ContactError::InvalidParameter {
-                name: "poisson_ratio",
-                value: self.poisson_ratio,
-                allowed: "must lie in [0, 0.5) (steel: 0.3)",
-            });
-        }
-        if !(self.shear_modulus_pa.is_finite() && self.shear_modulus_pa > 0.0) {
-            return Err(ContactError::InvalidParameter {
-                name: "shear_modulus_pa",
-                value: self.shear_modulus_pa,
-                allowed: "must be finite and > 0 Pa (isotropic: E/(2(1+nu)), steel 8.08e10)",
-            });
-        }
-        Ok(())
+        check_rows(MATERIAL_PARAMETERS, self)
     }
 }
+
+/// Checks `record` against `rows`, as a [`ContactError::InvalidParameter`] naming the field.
+pub(crate) fn check_rows<T>(rows: &'static [Real<T>], record: &T) -> Result<(), ContactError> {
+    match first_out_of_range(rows, record) {
+        None => Ok(()),
+        Some((row, value)) => Err(ContactError::InvalidParameter {
+            name: row.field(),
+            value,
+            allowed: row.allowed(),
+        }),
+    }
+}
+
+/// A modulus of elasticity (Young's or shear).
+pub const MODULUS: Range = Range::positive("a modulus of elasticity (steel: E 2.1e11, G 8.08e10)");
+
+/// Poisson's ratio, up to just below 0.5.
+pub const POISSON_RATIO: Range = Range::between(
+    0.0,
+    0.4999,
+    "below 0.5, the incompressible limit, where Kalker's coefficients and G = E/(2(1 + ν)) are \
+     no longer those of an elastic solid (steel 0.3)",
+);
+
+/// The declaration of the elastic constants (the FMU's `contact.material.*`).
+pub const MATERIAL_PARAMETERS: &[Real<ContactMaterial>] = &[
+    real!(
+        ContactMaterial,
+        "contact.material.young_modulus",
+        Pascal,
+        MODULUS,
+        "E: Young's modulus of wheel and rail",
+        young_modulus_pa
+    ),
+    real!(
+        ContactMaterial,
+        "contact.material.poisson_ratio",
+        One,
+        POISSON_RATIO,
+        "nu: Poisson's ratio of wheel and rail (below 0.5)",
+        poisson_ratio
+    ),
+    real!(
+        ContactMaterial,
+        "contact.material.shear_modulus",
+        Pascal,
+        MODULUS,
+        "G: shear modulus of wheel and rail (Eq. (4))",
+        shear_modulus_pa
+    ),
+];
 
 impl Default for ContactMaterial {
     /// [`ContactMaterial::steel`].

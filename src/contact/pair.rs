@@ -3,11 +3,12 @@
 //! parameter files and the FMU share.
 
 use super::setup::{
-    ContactSetup, MBENCH_UIC60_PROFILE_INCLINATION, S_UIC519_A_PROFILE_INCLINATION,
+    ContactSetup, INCLINATION, MBENCH_UIC60_PROFILE_INCLINATION, S_UIC519_A_PROFILE_INCLINATION,
 };
 use super::solution::GeometryError;
 use super::solver::ContactSolver;
 use super::table::{ContactTable, TableRange};
+use crate::parameter_table::{check_record, real, Real};
 use crate::profile::builtin::{
     en15302_rail_s_uic519a, en15302_wheel, lma_wheel, s1002_wheel, uic60_rail_1in40, En15302Wheel,
 };
@@ -90,6 +91,17 @@ pub struct ProfilePair {
     pub rail_file_inclination: f64,
 }
 
+/// The declaration of the rail files' inclination (the FMU's
+/// `profiles.rail_file_inclination`).
+pub const PROFILE_PAIR_PARAMETERS: &[Real<ProfilePair>] = &[real!(
+    ProfilePair,
+    "profiles.rail_file_inclination",
+    One,
+    INCLINATION,
+    "inclination (slope) that rail profile files already have; builtin rails know their own",
+    rail_file_inclination
+)];
+
 /// The default wheel profile: the paper's LMA wheel (§2.2.1), built in.
 pub const DEFAULT_WHEEL: &str = "LMA";
 
@@ -130,6 +142,12 @@ impl ProfilePair {
             rail_right: rail.into(),
             rail_file_inclination: 0.0,
         }
+    }
+
+    /// Checks the rail files' inclination ([`PROFILE_PAIR_PARAMETERS`]); what the names and
+    /// files hold is checked when they are loaded.
+    pub fn validate(&self) -> Result<(), String> {
+        check_record(PROFILE_PAIR_PARAMETERS, self).map_err(|e| format!("profiles: {e}"))
     }
 
     /// Loads the four profiles; relative file paths are taken against `base`.

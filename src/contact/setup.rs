@@ -3,8 +3,9 @@
 //! profiles, and the rigid or quasi-elastic model with its reference load ([`ContactModel`],
 //! `docs/contact.md`). Below the geometry and the quasi-elastic contact, which both read it.
 
-use super::material::ContactMaterial;
+use super::material::{ContactMaterial, POISSON_RATIO};
 use super::solution::GeometryError;
+use crate::parameter_table::{check_record, out_of_range_message, real, Range, Real, Unit};
 use serde::{Deserialize, Serialize};
 
 /// The wheelset and track dimensions that place the profiles (EN 15302 §4 uses the same set).
@@ -126,34 +127,18 @@ impl ContactSetup {
         self.rail_inclination.atan() - self.rail_profile_inclination.atan()
     }
 
-    /// Checks every dimension against its physical range.
+    /// Checks every dimension against its range ([`WHEELSET_GEOMETRY_PARAMETERS`], and the
+    /// profile files' own inclination as the rails'), the flange backs inside the gauge and the
+    /// quasi-elastic model's constants.
     pub fn validate(&self) -> Result<(), GeometryError> {
-        let checks: [(&str, f64, f64, f64); 8] = [
-            ("track_gauge", self.track_gauge, 0.5, 2.0),
-            (
-                "gauge_measuring_depth",
-                self.gauge_measuring_depth,
-                0.0,
-                0.05,
-            ),
-            ("flange_back_spacing", self.flange_back_spacing, 0.4, 2.0),
-            ("tape_circle_offset", self.tape_circle_offset, 0.0, 0.2),
-            ("wheel_radius_left", self.wheel_radius_left, 0.1, 1.0),
-            ("wheel_radius_right", self.wheel_radius_right, 0.1, 1.0),
-            ("rail_inclination", self.rail_inclination, -0.2, 0.2),
-            (
+        check_rows(WHEELSET_GEOMETRY_PARAMETERS, self)?;
+        if !INCLINATION.admits(self.rail_profile_inclination) {
+            return Err(GeometryError::Setup(out_of_range_message(
                 "rail_profile_inclination",
                 self.rail_profile_inclination,
-                -0.2,
-                0.2,
-            ),
-        ];
-        for (name, value, low, high) in checks {
-            if !(value.is_finite() && value >= low && value <= high) {
-                return Err(GeometryError::Setup(format!(
-                    "{name} = {value} is outside the allowed range [{low}, {high}] (SI units: m; inclination as a slope)"
-                )));
-            }
+                Unit::One,
+                &INCLINATION,
+            )));
         }
         if self.flange_back_spacing >= self.track_gauge {
             return Err(GeometryError::Setup(format!(
@@ -167,6 +152,82 @@ impl ContactSetup {
         Ok(())
     }
 }
+
+/// Checks `record` against `rows`, as a [`GeometryError::Setup`] naming the field.
+fn check_rows<T>(rows: &'static [Real<T>], record: &T) -> Result<(), GeometryError> {
+    check_record(rows, record).map_err(GeometryError::Setup)
+}
+
+/// A rail inclination as a slope, of the track or of a profile file.
+pub const INCLINATION: Range =
+    Range::between(-0.2, 0.2, "a rail inclination (1:40 = 0.025) or none");
+
+const WHEEL_RADIUS: Range = Range::between(0.1, 1.0, "a railway wheel's radius");
+
+/// A railway gauge, and the distance between the rail centres.
+pub const GAUGE: Range = Range::between(0.5, 2.0, "a railway gauge (narrow to broad)");
+
+/// The declaration of the wheelset's and the track's dimensions (the FMU's
+/// `wheelset_geometry.*`); the profile files' inclination is the FMU's
+/// `profiles.rail_file_inclination`.
+pub const WHEELSET_GEOMETRY_PARAMETERS: &[Real<ContactSetup>] = &[
+    real!(
+        ContactSetup,
+        "wheelset_geometry.track_gauge",
+        Metre,
+        GAUGE,
+        "track gauge between the gauge faces",
+        track_gauge
+    ),
+    real!(
+        ContactSetup,
+        "wheelset_geometry.gauge_measuring_depth",
+        Metre,
+        Range::between(0.0, 0.05, "below the rail top, within the rail head"),
+        "depth below the rail top at which the gauge is measured",
+        gauge_measuring_depth
+    ),
+    real!(
+        ContactSetup,
+        "wheelset_geometry.flange_back_spacing",
+        Metre,
+        Range::between(0.4, 2.0, "a wheelset's back-to-back distance"),
+        "distance between the flange backs of the two wheels",
+        flange_back_spacing
+    ),
+    real!(
+        ContactSetup,
+        "wheelset_geometry.tape_circle_offset",
+        Metre,
+        Range::between(0.0, 0.2, "within a wheel's width"),
+        "lateral distance from a wheel's flange back to its tape circle",
+        tape_circle_offset
+    ),
+    real!(
+        ContactSetup,
+        "wheelset_geometry.wheel_radius_left",
+        Metre,
+        WHEEL_RADIUS,
+        "radius of the left wheel at its tape circle",
+        wheel_radius_left
+    ),
+    real!(
+        ContactSetup,
+        "wheelset_geometry.wheel_radius_right",
+        Metre,
+        WHEEL_RADIUS,
+        "radius of the right wheel at its tape circle",
+        wheel_radius_right
+    ),
+    real!(
+        ContactSetup,
+        "wheelset_geometry.rail_inclination",
+        One,
+        INCLINATION,
+        "inclination of the rails in the track as a slope (1:40 = 0.025)",
+        rail_inclination
+    ),
+];
 
 /// The contact model of the tabulated contact functions (a field of
 /// [`ContactSetup`]).
@@ -205,7 +266,7 @@ pub struct QuasiElasticParameters {
     /// Young's modulus `E` of wheel and rail, Pa. Default 2.1·10¹¹ Pa (steel, as
     /// [`ContactMaterial::steel`]). Allowed [10⁹, 10¹²] Pa.
     pub young_modulus: f64,
-    /// Poisson's ratio `ν` of wheel and rail. Default 0.3 (steel). Allowed [0, 0.5).
+    /// Poisson's ratio `ν` of wheel and rail. Default 0.3 (steel). Allowed [0, 0.4999].
     pub poisson_ratio: f64,
 }
 
@@ -222,38 +283,46 @@ impl Default for QuasiElasticParameters {
 }
 
 impl QuasiElasticParameters {
-    /// Checks every parameter against its allowed range.
+    /// Checks every parameter against [`QUASI_ELASTIC_PARAMETERS`].
     pub fn validate(&self) -> Result<(), GeometryError> {
-        let checks: [(&str, f64, f64, f64, &str); 4] = [
-            ("axle_load", self.axle_load, 0.0, 1e6, "(0, 1e6] N"),
-            (
-                "left_load_share",
-                self.left_load_share,
-                0.1,
-                0.9,
-                "[0.1, 0.9]",
-            ),
-            (
-                "young_modulus",
-                self.young_modulus,
-                1e9,
-                1e12,
-                "[1e9, 1e12] Pa",
-            ),
-            ("poisson_ratio", self.poisson_ratio, 0.0, 0.5, "[0, 0.5)"),
-        ];
-        for (name, value, low, high, allowed) in checks {
-            let inside = match name {
-                "axle_load" => value > low && value <= high,
-                "poisson_ratio" => value >= low && value < high,
-                _ => value >= low && value <= high,
-            };
-            if !(value.is_finite() && inside) {
-                return Err(GeometryError::Setup(format!(
-                    "quasi-elastic contact: {name} = {value} is outside the allowed range {allowed}"
-                )));
-            }
-        }
-        Ok(())
+        check_record(QUASI_ELASTIC_PARAMETERS, self)
+            .map_err(|e| GeometryError::Setup(format!("quasi-elastic contact: {e}")))
     }
 }
+
+/// The declaration of the quasi-elastic model's constants (the FMU's
+/// `wheelset_geometry.contact_model.*`).
+pub const QUASI_ELASTIC_PARAMETERS: &[Real<QuasiElasticParameters>] = &[
+    real!(
+        QuasiElasticParameters,
+        "wheelset_geometry.contact_model.axle_load",
+        Newton,
+        Range::positive_up_to(1e6, "a railway axle load"),
+        "W: reference axle load of the quasi-elastic contact table, (0, 1e6] N",
+        axle_load
+    ),
+    real!(
+        QuasiElasticParameters,
+        "wheelset_geometry.contact_model.left_load_share",
+        One,
+        Range::between(0.1, 0.9, "both wheels carry load"),
+        "s: share of the reference load on the left wheel (quasi-elastic contact)",
+        left_load_share
+    ),
+    real!(
+        QuasiElasticParameters,
+        "wheelset_geometry.contact_model.young_modulus",
+        Pascal,
+        Range::between(1e9, 1e12, "a metal's modulus of elasticity"),
+        "E: Young's modulus of the quasi-elastic contact table",
+        young_modulus
+    ),
+    real!(
+        QuasiElasticParameters,
+        "wheelset_geometry.contact_model.poisson_ratio",
+        One,
+        POISSON_RATIO,
+        "nu: Poisson's ratio of the quasi-elastic contact table (below 0.5)",
+        poisson_ratio
+    ),
+];

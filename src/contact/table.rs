@@ -30,6 +30,7 @@ use super::solution::QuasiElasticSample;
 use super::solution::{GeometryError, SideContact, WheelsetContact};
 use super::solver::ContactSolver;
 use super::spline::CubicSpline;
+use crate::parameter_table::{check_record, real, Range, Real};
 use std::fmt;
 
 /// Channels of the tabulated contact functions, in storage order.
@@ -91,21 +92,14 @@ pub const MAX_TABLE_HALF_WIDTH: f64 = 0.05;
 pub const MAX_TABLE_SAMPLES_PER_SIDE: f64 = 20_000.0;
 
 impl TableRange {
-    /// Checks the step, the half width and the number of samples they need, before anything is
-    /// allocated; the message names the parameter, the size it would need and the limit.
+    /// Checks the step and the half width ([`TABLE_RANGE_PARAMETERS`]), the half width against
+    /// ten steps and the number of samples they need, before anything is allocated; the
+    /// message names the parameter, the size it would need and the limit.
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.step.is_finite() && (MIN_TABLE_STEP..=MAX_TABLE_STEP).contains(&self.step)) {
+        check_record(TABLE_RANGE_PARAMETERS, self).map_err(|e| format!("contact table: {e}"))?;
+        if self.half_width < 10.0 * self.step {
             return Err(format!(
-                "contact table step {} m must lie in [{MIN_TABLE_STEP}, {MAX_TABLE_STEP}] m",
-                self.step
-            ));
-        }
-        if !(self.half_width.is_finite()
-            && self.half_width >= 10.0 * self.step
-            && self.half_width <= MAX_TABLE_HALF_WIDTH)
-        {
-            return Err(format!(
-                "contact table half width {} m must be at least ten steps ({} m) and at most {MAX_TABLE_HALF_WIDTH} m",
+                "contact table half width {} m must be at least ten steps ({} m)",
                 self.half_width,
                 10.0 * self.step
             ));
@@ -121,6 +115,34 @@ impl TableRange {
         Ok(())
     }
 }
+
+/// The declaration of the table's range (the FMU's `contact_table.*`).
+pub const TABLE_RANGE_PARAMETERS: &[Real<TableRange>] = &[
+    real!(
+        TableRange,
+        "contact_table.half_width",
+        Metre,
+        Range::between(
+            10.0 * MIN_TABLE_STEP,
+            MAX_TABLE_HALF_WIDTH,
+            "at least ten table steps, at most the flange's reach"
+        ),
+        "largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded",
+        half_width
+    ),
+    real!(
+        TableRange,
+        "contact_table.step",
+        Metre,
+        Range::between(
+            MIN_TABLE_STEP,
+            MAX_TABLE_STEP,
+            "fine enough for the contact jumps, coarse enough to bound the table"
+        ),
+        "grid step of the contact table",
+        step
+    ),
+];
 
 impl Default for TableRange {
     fn default() -> Self {

@@ -1,7 +1,9 @@
 //! The parameters of the vehicle FMU: every settable value of a run, each declared once (path,
-//! unit, range, description, accessor; see [`crate::parameter_table`]): the vehicle's in
-//! [`VEHICLE_PARAMETERS`], the disturbance's in [`DISTURBANCE_PARAMETERS`], the rest of a run
-//! in [`RUN_PARAMETERS`], and the choices (enumerations, Booleans, Strings) here.
+//! unit, range, description, accessor; see [`crate::parameter_table`]) beside the record that
+//! holds it (the vehicle's [`VEHICLE_PARAMETERS`], the contact material's
+//! [`MATERIAL_PARAMETERS`], the curve's [`CURVE_PARAMETERS`], …), listed with the way to their
+//! record in [`REAL_SECTIONS`]; the few that belong to no record of their own and the choices
+//! (enumerations, Booleans, Strings) are declared here.
 //!
 //! These declarations are the one source of the parameter rows of `modelDescription.xml` (their
 //! start values are read from [`FmuParameters::default`], that is from
@@ -22,23 +24,26 @@
 
 use crate::aero::{
     AeroCoefficients, AeroModel, AeroParameters, CrosswindTable, MomentSignConvention,
-    PaperAeroCase, MAX_COEFFICIENT_MAGNITUDE,
+    PaperAeroCase, AERO_COEFFICIENT_PARAMETERS, AERO_PARAMETERS,
 };
 use crate::configuration::{
     AeroSettings, Configuration, Disturbance, DISTURBANCE_PARAMETERS, PAPER_CURVE,
 };
-use crate::contact::creep::ContactParameters;
-use crate::contact::pair::ProfilePair;
-use crate::contact::setup::{ContactModel, QuasiElasticParameters};
-use crate::contact::setup::{ContactSetup, MBENCH_UIC60_PROFILE_INCLINATION};
-use crate::contact::table::{TableRange, MAX_TABLE_HALF_WIDTH, MAX_TABLE_STEP, MIN_TABLE_STEP};
-use crate::irregularity::settings::{IrregularitySettings, IRREGULARITY_PARAMETERS};
-use crate::parameter_table::{real, Range, Real, Unit};
-use crate::simulation::{Integrator, MAX_RK4_STEP, MIN_RK4_STEP};
-use crate::solve::dopri::{
-    Tolerances, ABSOLUTE_TOLERANCE_RANGE, RELATIVE_TOLERANCE_RANGE, STEP_RANGE,
+use crate::contact::creep::{ContactParameters, FRICTION_PARAMETERS};
+use crate::contact::material::MATERIAL_PARAMETERS;
+use crate::contact::pair::{ProfilePair, PROFILE_PAIR_PARAMETERS};
+use crate::contact::setup::{
+    ContactModel, ContactSetup, QuasiElasticParameters, MBENCH_UIC60_PROFILE_INCLINATION,
+    QUASI_ELASTIC_PARAMETERS, WHEELSET_GEOMETRY_PARAMETERS,
 };
-use crate::track::{CurveGeometry, CurveLayout, Track, TransitionShape, MAX_SUPERELEVATION};
+use crate::contact::table::{TableRange, TABLE_RANGE_PARAMETERS};
+use crate::irregularity::settings::{IrregularitySettings, IRREGULARITY_PARAMETERS};
+use crate::parameter_table::{real, Declaration, Range, Real, Section, Unit, Within};
+use crate::simulation::{Integrator, MIN_RK4_STEP, RK4_STEP};
+use crate::solve::dopri::{Tolerances, TOLERANCE_PARAMETERS};
+use crate::track::{
+    CurveGeometry, CurveLayout, Track, TransitionShape, CURVE_PARAMETERS, LAYOUT_PARAMETERS, LENGTH,
+};
 use crate::vehicle::parameters::{VehicleParameters, VEHICLE_PARAMETERS};
 
 /// Prefix of the parameters that are tunable (FMI 2.0.4 §2.2.7, variability `tunable`): the
@@ -77,25 +82,15 @@ pub enum TrackKind {
 pub struct TrackParameters {
     /// Which track is used.
     pub kind: TrackKind,
-    /// Signed curve radius R, m (+ = curve to the right).
-    pub radius: f64,
-    /// Superelevation h (outer rail above inner rail), m.
-    pub superelevation: f64,
-    /// Distance between the rail centres 2·d0 (the cant base), m.
-    pub rail_centre_distance: f64,
-    /// Straight before the entry transition, m.
-    pub lead_in: f64,
-    /// Length of the entry transition, m.
-    pub entry_transition: f64,
-    /// Whether the circular curve never ends (then `curve_length` and `exit_transition` are
+    /// The curve (of the kinds circular and transition) and the layout's lengths and ramp
+    /// shape (of the kind transition); its own `curve_length` is not used: the curve's length
+    /// is [`TrackParameters::curve_length`], which keeps its value while the curve continues.
+    pub layout: CurveLayout,
+    /// Whether the circular curve never ends (then `curve_length` and the exit transition are
     /// not used).
     pub curve_continues: bool,
     /// Length of the circular curve, m.
     pub curve_length: f64,
-    /// Length of the exit transition, m.
-    pub exit_transition: f64,
-    /// Ramp shape of the transitions.
-    pub shape: TransitionShape,
 }
 
 /// The FMU's transition layout while the configuration's track has none: a 100 m lead-in,
@@ -109,48 +104,40 @@ impl TrackParameters {
         let (lead_in, entry_transition, curve_length, exit_transition) = DEFAULT_LAYOUT;
         let with_curve = |kind, curve: CurveGeometry| Self {
             kind,
-            radius: curve.radius,
-            superelevation: curve.superelevation,
-            rail_centre_distance: curve.rail_centre_distance,
-            lead_in,
-            entry_transition,
+            layout: CurveLayout {
+                curve,
+                lead_in,
+                entry_transition,
+                curve_length: None,
+                exit_transition,
+                shape: TransitionShape::Linear,
+            },
             curve_continues: true,
             curve_length,
-            exit_transition,
-            shape: TransitionShape::Linear,
         };
         match *track {
             Track::Straight => with_curve(TrackKind::Straight, fallback),
             Track::Circular(curve) => with_curve(TrackKind::Circular, curve),
             Track::Transition(layout) => Self {
-                lead_in: layout.lead_in,
-                entry_transition: layout.entry_transition,
+                kind: TrackKind::Transition,
+                layout: CurveLayout {
+                    curve_length: None,
+                    ..layout
+                },
                 curve_continues: layout.curve_length.is_none(),
                 curve_length: layout.curve_length.unwrap_or(curve_length),
-                exit_transition: layout.exit_transition,
-                shape: layout.shape,
-                ..with_curve(TrackKind::Transition, layout.curve)
             },
         }
     }
 
     /// The track of the current kind.
     pub fn track(&self) -> Track {
-        let curve = CurveGeometry {
-            radius: self.radius,
-            superelevation: self.superelevation,
-            rail_centre_distance: self.rail_centre_distance,
-        };
         match self.kind {
             TrackKind::Straight => Track::Straight,
-            TrackKind::Circular => Track::Circular(curve),
+            TrackKind::Circular => Track::Circular(self.layout.curve),
             TrackKind::Transition => Track::Transition(CurveLayout {
-                curve,
-                lead_in: self.lead_in,
-                entry_transition: self.entry_transition,
                 curve_length: (!self.curve_continues).then_some(self.curve_length),
-                exit_transition: self.exit_transition,
-                shape: self.shape,
+                ..self.layout
             }),
         }
     }
@@ -385,46 +372,19 @@ impl FmuParameters {
     }
 }
 
-/// A Real parameter of the FMU: the row that declares it, in the table of the record that holds
-/// its value (the vehicle's [`VEHICLE_PARAMETERS`], the disturbance's
-/// [`DISTURBANCE_PARAMETERS`], the irregularity's [`IRREGULARITY_PARAMETERS`], or
-/// [`RUN_PARAMETERS`] for the other parts of a run).
+/// A Real parameter of the FMU: row `row` of [`REAL_SECTIONS`]`[section]`, declared beside
+/// the record that holds its value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum RealParameter {
-    /// [`VEHICLE_PARAMETERS`]`[k]`, a field of [`FmuParameters::vehicle`].
-    Vehicle(usize),
-    /// [`RUN_PARAMETERS`]`[k]`, a field of [`FmuParameters`].
-    Run(usize),
-    /// [`DISTURBANCE_PARAMETERS`]`[k]`, a field of [`FmuParameters::disturbance`].
-    Disturbance(usize),
-    /// [`IRREGULARITY_PARAMETERS`]`[k]`, a field of [`FmuParameters::irregularity`].
-    Irregularity(usize),
-}
-
-/// The declaration fields that do not depend on the record.
-struct Declared {
-    path: &'static str,
-    unit: Unit,
-    range: Range,
-    description: &'static str,
+pub struct RealParameter {
+    /// Index in [`REAL_SECTIONS`].
+    pub section: usize,
+    /// Row in the section.
+    pub row: usize,
 }
 
 impl RealParameter {
-    fn declared(self) -> Declared {
-        fn of<T>(row: &Real<T>) -> Declared {
-            Declared {
-                path: row.path,
-                unit: row.unit,
-                range: row.range,
-                description: row.description,
-            }
-        }
-        match self {
-            RealParameter::Vehicle(k) => of(&VEHICLE_PARAMETERS[k]),
-            RealParameter::Run(k) => of(&RUN_PARAMETERS[k]),
-            RealParameter::Disturbance(k) => of(&DISTURBANCE_PARAMETERS[k]),
-            RealParameter::Irregularity(k) => of(&IRREGULARITY_PARAMETERS[k]),
-        }
+    fn declared(self) -> Declaration {
+        REAL_SECTIONS[self.section].rows.row(self.row)
     }
 
     /// Structured name, the path in the parameter file, e.g. `vehicle.wheelset.mass`.
@@ -461,32 +421,14 @@ impl RealParameter {
 
     /// Reads the value.
     pub fn get(self, parameters: &FmuParameters) -> f64 {
-        match self {
-            RealParameter::Vehicle(k) => (VEHICLE_PARAMETERS[k].get)(&parameters.vehicle),
-            RealParameter::Run(k) => (RUN_PARAMETERS[k].get)(parameters),
-            RealParameter::Disturbance(k) => {
-                (DISTURBANCE_PARAMETERS[k].get)(&parameters.disturbance)
-            }
-            RealParameter::Irregularity(k) => {
-                (IRREGULARITY_PARAMETERS[k].get)(&parameters.irregularity)
-            }
-        }
+        REAL_SECTIONS[self.section].rows.get(self.row, parameters)
     }
 
     /// Writes the value.
     pub fn set(self, parameters: &mut FmuParameters, value: f64) {
-        match self {
-            RealParameter::Vehicle(k) => {
-                (VEHICLE_PARAMETERS[k].set)(&mut parameters.vehicle, value)
-            }
-            RealParameter::Run(k) => (RUN_PARAMETERS[k].set)(parameters, value),
-            RealParameter::Disturbance(k) => {
-                (DISTURBANCE_PARAMETERS[k].set)(&mut parameters.disturbance, value)
-            }
-            RealParameter::Irregularity(k) => {
-                (IRREGULARITY_PARAMETERS[k].set)(&mut parameters.irregularity, value)
-            }
-        }
+        REAL_SECTIONS[self.section]
+            .rows
+            .set(self.row, parameters, value)
     }
 }
 
@@ -828,224 +770,10 @@ fn choice_of<T: Copy>(
         })
 }
 
-const MODULUS: Range = Range::positive("a modulus of elasticity");
-const POISSON: Range = Range::between(
-    0.0,
-    0.4999,
-    "below 0.5, the incompressible limit, where Kalker's coefficients and G = E/(2(1 + ν)) are \
-     no longer those of an elastic solid (steel 0.3)",
-);
-const INCLINATION: Range = Range::between(-0.2, 0.2, "a rail inclination (1:40 = 0.025) or none");
-const WHEEL_RADIUS: Range = Range::between(0.1, 1.0, "a railway wheel's radius");
-const GAUGE: Range = Range::between(0.5, 2.0, "a railway gauge (narrow to broad)");
-const LENGTH: Range = Range::non_negative("a length along the track");
-const COEFFICIENT: Range = Range::between(
-    -MAX_COEFFICIENT_MAGNITUDE,
-    MAX_COEFFICIENT_MAGNITUDE,
-    "an aerodynamic coefficient of a railway vehicle",
-);
-const STEP: Range = Range::between(STEP_RANGE.0, STEP_RANGE.1, "a step of the adaptive method");
-
-/// The Real parameters of a run that are not the vehicle's or the disturbance's, in
-/// `<ModelVariables>` order. Their consistency (the geometry against the profiles, the radius
-/// against the kind of track) is checked by [`Configuration::validate`] and the model build.
-pub const RUN_PARAMETERS: &[Real<FmuParameters>] = &[
-    real!(
-        FmuParameters,
-        "contact.material.young_modulus",
-        Pascal,
-        MODULUS,
-        "E: Young's modulus of wheel and rail",
-        contact.material.young_modulus_pa
-    ),
-    real!(
-        FmuParameters,
-        "contact.material.poisson_ratio",
-        One,
-        POISSON,
-        "nu: Poisson's ratio of wheel and rail (below 0.5)",
-        contact.material.poisson_ratio
-    ),
-    real!(
-        FmuParameters,
-        "contact.material.shear_modulus",
-        Pascal,
-        MODULUS,
-        "G: shear modulus of wheel and rail (Eq. (4))",
-        contact.material.shear_modulus_pa
-    ),
-    real!(
-        FmuParameters,
-        "contact.friction_coefficient",
-        One,
-        Range::positive_up_to(1.0, "a friction coefficient (dry steel on steel 0.3-0.5)"),
-        "f: wheel-rail friction coefficient (Eq. (7)), in (0, 1]",
-        contact.friction_coefficient
-    ),
-    real!(
-        FmuParameters,
-        "profiles.rail_file_inclination",
-        One,
-        INCLINATION,
-        "inclination (slope) that rail profile files already have; builtin rails know their own",
-        profiles.rail_file_inclination
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.track_gauge",
-        Metre,
-        GAUGE,
-        "track gauge between the gauge faces",
-        wheelset_geometry.track_gauge
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.gauge_measuring_depth",
-        Metre,
-        Range::between(0.0, 0.05, "below the rail top, within the rail head"),
-        "depth below the rail top at which the gauge is measured",
-        wheelset_geometry.gauge_measuring_depth
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.flange_back_spacing",
-        Metre,
-        Range::between(0.4, 2.0, "a wheelset's back-to-back distance"),
-        "distance between the flange backs of the two wheels",
-        wheelset_geometry.flange_back_spacing
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.tape_circle_offset",
-        Metre,
-        Range::between(0.0, 0.2, "within a wheel's width"),
-        "lateral distance from a wheel's flange back to its tape circle",
-        wheelset_geometry.tape_circle_offset
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.wheel_radius_left",
-        Metre,
-        WHEEL_RADIUS,
-        "radius of the left wheel at its tape circle",
-        wheelset_geometry.wheel_radius_left
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.wheel_radius_right",
-        Metre,
-        WHEEL_RADIUS,
-        "radius of the right wheel at its tape circle",
-        wheelset_geometry.wheel_radius_right
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.rail_inclination",
-        One,
-        INCLINATION,
-        "inclination of the rails in the track as a slope (1:40 = 0.025)",
-        wheelset_geometry.rail_inclination
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.contact_model.axle_load",
-        Newton,
-        Range::positive_up_to(1e6, "a railway axle load"),
-        "W: reference axle load of the quasi-elastic contact table, (0, 1e6] N",
-        contact_model.quasi_elastic.axle_load
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.contact_model.left_load_share",
-        One,
-        Range::between(0.1, 0.9, "both wheels carry load"),
-        "s: share of the reference load on the left wheel (quasi-elastic contact)",
-        contact_model.quasi_elastic.left_load_share
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.contact_model.young_modulus",
-        Pascal,
-        Range::between(1e9, 1e12, "a metal's modulus of elasticity"),
-        "E: Young's modulus of the quasi-elastic contact table",
-        contact_model.quasi_elastic.young_modulus
-    ),
-    real!(
-        FmuParameters,
-        "wheelset_geometry.contact_model.poisson_ratio",
-        One,
-        POISSON,
-        "nu: Poisson's ratio of the quasi-elastic contact table (below 0.5)",
-        contact_model.quasi_elastic.poisson_ratio
-    ),
-    real!(
-        FmuParameters,
-        "contact_table.half_width",
-        Metre,
-        Range::between(
-            10.0 * MIN_TABLE_STEP,
-            MAX_TABLE_HALF_WIDTH,
-            "at least ten table steps, at most the flange's reach"
-        ),
-        "largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded",
-        contact_table.half_width
-    ),
-    real!(
-        FmuParameters,
-        "contact_table.step",
-        Metre,
-        Range::between(
-            MIN_TABLE_STEP,
-            MAX_TABLE_STEP,
-            "fine enough for the contact jumps, coarse enough to bound the table"
-        ),
-        "grid step of the contact table",
-        contact_table.step
-    ),
-    real!(
-        FmuParameters,
-        "track.radius",
-        Metre,
-        Range::finite("either sign; |R| >= 100 m is checked with the kind of track"),
-        "R: signed curve radius, + = curve to the right, |R| >= 100 m (kinds circular, transition)",
-        track.radius
-    ),
-    real!(
-        FmuParameters,
-        "track.superelevation",
-        Metre,
-        Range::between(
-            -MAX_SUPERELEVATION,
-            MAX_SUPERELEVATION,
-            "a railway's superelevation"
-        ),
-        "h: height of the outer rail above the inner rail",
-        track.superelevation
-    ),
-    real!(
-        FmuParameters,
-        "track.rail_centre_distance",
-        Metre,
-        GAUGE,
-        "2 d0: distance between the rail centres over which the superelevation is measured",
-        track.rail_centre_distance
-    ),
-    real!(
-        FmuParameters,
-        "track.lead_in",
-        Metre,
-        LENGTH,
-        "straight from s = 0 to the entry transition (kind transition)",
-        track.lead_in
-    ),
-    real!(
-        FmuParameters,
-        "track.entry_transition",
-        Metre,
-        LENGTH,
-        "length of the entry transition (kind transition)",
-        track.entry_transition
-    ),
+/// The Real parameters of a run that belong to no record of their own: the curve's length
+/// (optional in a layout, a value beside `track.curve_continues` here) and the RK4 step (of the
+/// RK4 integrator, beside the adaptive method's settings here).
+const RUN_PARAMETERS: &[Real<FmuParameters>] = &[
     real!(
         FmuParameters,
         "track.curve_length",
@@ -1056,166 +784,82 @@ pub const RUN_PARAMETERS: &[Real<FmuParameters>] = &[
     ),
     real!(
         FmuParameters,
-        "track.exit_transition",
-        Metre,
-        LENGTH,
-        "length of the exit transition (kind transition, track.curve_continues false)",
-        track.exit_transition
-    ),
-    real!(
-        FmuParameters,
-        "aero.coefficients.lift",
-        One,
-        COEFFICIENT,
-        "C_L: lift coefficient, + = upwards (aero.case custom)",
-        aero.coefficients.lift
-    ),
-    real!(
-        FmuParameters,
-        "aero.coefficients.side",
-        One,
-        COEFFICIENT,
-        "C_C: side force coefficient, + = towards +y (aero.case custom)",
-        aero.coefficients.side
-    ),
-    real!(
-        FmuParameters,
-        "aero.coefficients.roll",
-        One,
-        COEFFICIENT,
-        "C_Mx: roll moment coefficient (aero.case custom; sign per aero.moment_signs)",
-        aero.coefficients.roll
-    ),
-    real!(
-        FmuParameters,
-        "aero.coefficients.pitch",
-        One,
-        COEFFICIENT,
-        "C_My: pitch moment coefficient (aero.case custom)",
-        aero.coefficients.pitch
-    ),
-    real!(
-        FmuParameters,
-        "aero.coefficients.yaw",
-        One,
-        COEFFICIENT,
-        "C_Mz: yaw moment coefficient (aero.case custom; sign per aero.moment_signs)",
-        aero.coefficients.yaw
-    ),
-    real!(
-        FmuParameters,
-        "aero.air_density",
-        KilogramPerCubicMetre,
-        Range::between(0.1, 2.0, "air from high altitude to cold sea level"),
-        "rho: air density (Eq. (11))",
-        aero.parameters.air_density
-    ),
-    real!(
-        FmuParameters,
-        "aero.reference_area",
-        SquareMetre,
-        Range::positive_up_to(100.0, "Eq. (11) needs A > 0; a car body's cross-section"),
-        "A: reference area of the coefficients (Eq. (11))",
-        aero.parameters.reference_area
-    ),
-    real!(
-        FmuParameters,
-        "aero.reference_length",
-        Metre,
-        Range::between(0.01, 100.0, "Eq. (11) needs L > 0; a car body's length"),
-        "L: reference length of the moment coefficients (Eq. (11))",
-        aero.parameters.reference_length
-    ),
-    real!(
-        FmuParameters,
         "integrator.step",
         Second,
-        Range::between(MIN_RK4_STEP, MAX_RK4_STEP, "a step the RK4 method stays stable with"),
+        RK4_STEP,
         "step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step",
         integrator.step
     ),
-    real!(
-        FmuParameters,
-        "integrator.relative_tolerance",
-        One,
-        Range::between(
-            RELATIVE_TOLERANCE_RANGE.0,
-            RELATIVE_TOLERANCE_RANGE.1,
-            "above rounding, below a meaningless error"
-        ),
-        "relative tolerance per state of the adaptive method",
-        integrator.tolerances.relative
-    ),
-    real!(
-        FmuParameters,
-        "integrator.absolute_tolerance",
-        One,
-        Range::between(
-            ABSOLUTE_TOLERANCE_RANGE.0,
-            ABSOLUTE_TOLERANCE_RANGE.1,
-            "above rounding, below a meaningless error"
-        ),
-        "absolute tolerance per state of the adaptive method, a number applied in each state's \
-         SI unit (m, rad, m/s, rad/s): unit 1 because one value serves states of four units",
-        integrator.tolerances.absolute
-    ),
-    real!(
-        FmuParameters,
-        "integrator.max_step",
-        Second,
-        STEP,
-        "largest step of the adaptive method",
-        integrator.tolerances.max_step
-    ),
-    real!(
-        FmuParameters,
-        "integrator.min_step",
-        Second,
-        STEP,
-        "smallest step of the adaptive method before a step is discarded",
-        integrator.tolerances.min_step
-    ),
+];
+
+/// `rows`, declared on the record `$part` of [`FmuParameters`] reaches.
+macro_rules! section {
+    ($rows:expr, $($part:ident).+) => {
+        Section::new(&Within {
+            rows: $rows,
+            part: |parameters: &FmuParameters| &parameters.$($part).+,
+            part_mut: |parameters: &mut FmuParameters| &mut parameters.$($part).+,
+        })
+    };
+}
+
+/// Every table of Real parameters, each declared beside its record, in `<ModelVariables>`
+/// order. Their consistency (the geometry against the profiles, the radius against the kind
+/// of track) is checked by [`Configuration::validate`] and the model build.
+pub const REAL_SECTIONS: [Section<FmuParameters>; 15] = [
+    section!(VEHICLE_PARAMETERS, vehicle),
+    section!(MATERIAL_PARAMETERS, contact.material),
+    section!(FRICTION_PARAMETERS, contact),
+    section!(PROFILE_PAIR_PARAMETERS, profiles),
+    section!(WHEELSET_GEOMETRY_PARAMETERS, wheelset_geometry),
+    section!(QUASI_ELASTIC_PARAMETERS, contact_model.quasi_elastic),
+    section!(TABLE_RANGE_PARAMETERS, contact_table),
+    section!(CURVE_PARAMETERS, track.layout.curve),
+    section!(LAYOUT_PARAMETERS, track.layout),
+    Section::new(&Within {
+        rows: RUN_PARAMETERS,
+        part: |parameters| parameters,
+        part_mut: |parameters| parameters,
+    }),
+    section!(AERO_COEFFICIENT_PARAMETERS, aero.coefficients),
+    section!(AERO_PARAMETERS, aero.parameters),
+    section!(TOLERANCE_PARAMETERS, integrator.tolerances),
+    section!(DISTURBANCE_PARAMETERS, disturbance),
+    section!(IRREGULARITY_PARAMETERS, irregularity),
 ];
 
 /// Number of Real parameters.
-pub const REAL_PARAMETER_COUNT: usize = VEHICLE_PARAMETERS.len()
-    + RUN_PARAMETERS.len()
-    + DISTURBANCE_PARAMETERS.len()
-    + IRREGULARITY_PARAMETERS.len();
+pub const REAL_PARAMETER_COUNT: usize = real_parameter_count();
 
-/// The Real parameters, in `<ModelVariables>` order: the vehicle's, the other parts of the run,
-/// the disturbance, the irregularity.
+const fn real_parameter_count() -> usize {
+    let mut count = 0;
+    let mut section = 0;
+    while section < REAL_SECTIONS.len() {
+        count += REAL_SECTIONS[section].len;
+        section += 1;
+    }
+    count
+}
+
+/// The Real parameters, in `<ModelVariables>` order: section by section, row by row.
 pub const REAL_PARAMETERS: [RealParameter; REAL_PARAMETER_COUNT] = real_parameters();
 
 const fn real_parameters() -> [RealParameter; REAL_PARAMETER_COUNT] {
-    let mut out = [RealParameter::Run(0); REAL_PARAMETER_COUNT];
+    let mut out = [RealParameter { section: 0, row: 0 }; REAL_PARAMETER_COUNT];
     let mut n = 0;
-    let mut k = 0;
-    while k < VEHICLE_PARAMETERS.len() {
-        out[n] = RealParameter::Vehicle(k);
-        n += 1;
-        k += 1;
-    }
-    k = 0;
-    while k < RUN_PARAMETERS.len() {
-        out[n] = RealParameter::Run(k);
-        n += 1;
-        k += 1;
-    }
-    k = 0;
-    while k < DISTURBANCE_PARAMETERS.len() {
-        out[n] = RealParameter::Disturbance(k);
-        n += 1;
-        k += 1;
-    }
-    k = 0;
-    while k < IRREGULARITY_PARAMETERS.len() {
-        out[n] = RealParameter::Irregularity(k);
-        n += 1;
-        k += 1;
+    let mut section = 0;
+    while section < REAL_SECTIONS.len() {
+        let mut row = 0;
+        while row < REAL_SECTIONS[section].len {
+            out[n] = RealParameter { section, row };
+            n += 1;
+            row += 1;
+        }
+        section += 1;
     }
     out
 }
+
 /// The enumeration parameters.
 pub const ENUMERATION_PARAMETERS: [EnumerationParameter; 6] = [
     EnumerationParameter {
@@ -1246,9 +890,9 @@ pub const ENUMERATION_PARAMETERS: [EnumerationParameter; 6] = [
         name: "track.transition_shape",
         type_name: "TransitionShape",
         description: "ramp shape of the transitions (kind transition)",
-        get: |parameters| value_of(&TRANSITION_SHAPES, parameters.track.shape),
+        get: |parameters| value_of(&TRANSITION_SHAPES, parameters.track.layout.shape),
         set: |parameters, value| {
-            parameters.track.shape =
+            parameters.track.layout.shape =
                 choice_of(&TRANSITION_SHAPES, "track.transition_shape", value)?;
             Ok(())
         },
@@ -1367,6 +1011,7 @@ pub const STRING_PARAMETERS: [StringParameter; 6] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::parameter_table::Bound;
 
     #[test]
     fn every_real_parameter_reads_and_writes_its_own_field() {
@@ -1383,6 +1028,73 @@ mod tests {
                         "{} and {} share a field",
                         entry.name(),
                         other.name()
+                    );
+                }
+            }
+        }
+    }
+
+    /// The parameters with every variant's values in use: a transition that ends, the custom
+    /// aerodynamic coefficients, and the given integrator method.
+    fn every_variant_in_use(method: IntegratorMethod) -> FmuParameters {
+        let mut parameters = FmuParameters::default();
+        parameters.track.kind = TrackKind::Transition;
+        parameters.track.curve_continues = false;
+        parameters.aero.case = AeroCase::Custom;
+        parameters.integrator.method = method;
+        parameters
+    }
+
+    #[test]
+    fn the_configuration_refuses_what_the_fmu_declares_outside_and_accepts_its_limits() {
+        for entry in REAL_PARAMETERS {
+            let method =
+                if entry.name().starts_with("integrator.") && entry.name() != "integrator.step" {
+                    IntegratorMethod::DormandPrince
+                } else {
+                    IntegratorMethod::Rk4
+                };
+            let range = entry.range();
+            let outside = [
+                match range.lower {
+                    Bound::Inclusive(low) => Some(low - low.abs().max(1.0) * 1e-9),
+                    Bound::Exclusive(low) => Some(low),
+                    Bound::Unbounded => None,
+                },
+                match range.upper {
+                    Bound::Inclusive(high) => Some(high + high.abs().max(1.0) * 1e-9),
+                    Bound::Exclusive(high) => Some(high),
+                    Bound::Unbounded => None,
+                },
+                Some(f64::NAN),
+            ];
+            for value in outside.into_iter().flatten() {
+                let mut parameters = every_variant_in_use(method);
+                entry.set(&mut parameters, value);
+                let field = entry.name().rsplit('.').next().unwrap();
+                match parameters.configuration().validate() {
+                    Ok(()) => panic!(
+                        "{} = {value} passes the configuration's check",
+                        entry.name()
+                    ),
+                    Err(message) => assert!(
+                        message.contains(field),
+                        "{} = {value}: the message does not name `{field}`: {message}",
+                        entry.name()
+                    ),
+                }
+            }
+            for limit in [entry.min(), entry.max()].into_iter().flatten() {
+                let mut parameters = every_variant_in_use(method);
+                entry.set(&mut parameters, limit);
+                if let Err(message) = parameters.configuration().validate() {
+                    // Only a consistency check between two values may refuse a declared limit.
+                    assert!(
+                        message.contains("must be smaller than")
+                            || message.contains("at least ten steps")
+                            || message.contains("|radius|"),
+                        "{} = {limit}, declared admissible: {message}",
+                        entry.name()
                     );
                 }
             }

@@ -4,6 +4,7 @@
 //! stabilisation of §IV.2).
 
 use super::{combine, evaluate, IntegrationError, OdeSystem};
+use crate::parameter_table::{check_record, real, Range, Real};
 use serde::{Deserialize, Serialize};
 
 const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
@@ -47,9 +48,12 @@ const E: [f64; 7] = [
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Tolerances {
-    /// Relative tolerance per component.
+    /// Relative tolerance per component (`relative_tolerance`, the FMU's name, is read too).
+    #[serde(alias = "relative_tolerance")]
     pub relative: f64,
-    /// Absolute tolerance per component (in the state's units: m, rad, m/s, rad/s).
+    /// Absolute tolerance per component (in the state's units: m, rad, m/s, rad/s;
+    /// `absolute_tolerance`, the FMU's name, is read too).
+    #[serde(alias = "absolute_tolerance")]
     pub absolute: f64,
     /// Largest step, s.
     pub max_step: f64,
@@ -80,29 +84,11 @@ pub const ABSOLUTE_TOLERANCE_RANGE: (f64, f64) = (1e-15, 0.1);
 pub const STEP_RANGE: (f64, f64) = (1e-12, 1.0);
 
 impl Tolerances {
-    /// Checks that every setting is finite, within its range (the constants above, which give
-    /// the reasons) and consistent; the message names the setting.
+    /// Checks that every setting is within its range ([`TOLERANCE_PARAMETERS`]) and that the
+    /// smallest step is below the largest; the message names the setting.
     pub fn validate(&self) -> Result<(), String> {
-        for (name, value, (low, high)) in [
-            (
-                "relative tolerance",
-                self.relative,
-                RELATIVE_TOLERANCE_RANGE,
-            ),
-            (
-                "absolute tolerance",
-                self.absolute,
-                ABSOLUTE_TOLERANCE_RANGE,
-            ),
-            ("max_step", self.max_step, STEP_RANGE),
-            ("min_step", self.min_step, STEP_RANGE),
-        ] {
-            if !(value.is_finite() && value >= low && value <= high) {
-                return Err(format!(
-                    "adaptive integrator {name} = {value} must lie in [{low:e}, {high:e}]"
-                ));
-            }
-        }
+        check_record(TOLERANCE_PARAMETERS, self)
+            .map_err(|e| format!("adaptive integrator: {e}"))?;
         if self.min_step >= self.max_step {
             return Err(format!(
                 "adaptive integrator min_step {} s must be smaller than max_step {} s",
@@ -112,6 +98,54 @@ impl Tolerances {
         Ok(())
     }
 }
+
+const STEP: Range = Range::between(STEP_RANGE.0, STEP_RANGE.1, "a step of the adaptive method");
+
+/// The declaration of the adaptive method's settings (the FMU's `integrator.*`; in a
+/// parameter file `integrator.tolerances.*`, where the FMU's names are read too).
+pub const TOLERANCE_PARAMETERS: &[Real<Tolerances>] = &[
+    real!(
+        Tolerances,
+        "integrator.relative_tolerance",
+        One,
+        Range::between(
+            RELATIVE_TOLERANCE_RANGE.0,
+            RELATIVE_TOLERANCE_RANGE.1,
+            "above rounding, below a meaningless error"
+        ),
+        "relative tolerance per state of the adaptive method",
+        relative
+    ),
+    real!(
+        Tolerances,
+        "integrator.absolute_tolerance",
+        One,
+        Range::between(
+            ABSOLUTE_TOLERANCE_RANGE.0,
+            ABSOLUTE_TOLERANCE_RANGE.1,
+            "above rounding, below a meaningless error"
+        ),
+        "absolute tolerance per state of the adaptive method, a number applied in each state's \
+         SI unit (m, rad, m/s, rad/s): unit 1 because one value serves states of four units",
+        absolute
+    ),
+    real!(
+        Tolerances,
+        "integrator.max_step",
+        Second,
+        STEP,
+        "largest step of the adaptive method",
+        max_step
+    ),
+    real!(
+        Tolerances,
+        "integrator.min_step",
+        Second,
+        STEP,
+        "smallest step of the adaptive method before a step is discarded",
+        min_step
+    ),
+];
 
 /// The adaptive integrator's memory between calls: the step size it will try next and the
 /// previous error for the PI controller. It is part of a simulation's state (saving and
