@@ -53,6 +53,14 @@ impl Default for Disturbance {
 }
 
 impl Disturbance {
+    /// Checks every value against [`DISTURBANCE_PARAMETERS`]; the message names the path.
+    pub fn validate(&self) -> Result<(), String> {
+        match first_out_of_range(DISTURBANCE_PARAMETERS, self) {
+            None => Ok(()),
+            Some((row, value)) => Err(out_of_range_message(row.path, value, row.unit, &row.range)),
+        }
+    }
+
     /// Adds the disturbance to `state`.
     pub fn apply(&self, state: &mut State) {
         for i in index::WHEELSET_Y {
@@ -215,10 +223,7 @@ impl Configuration {
         self.aero.model.validate().map_err(|e| e.to_string())?;
         self.aero.parameters.validate().map_err(|e| e.to_string())?;
         self.integrator.validate()?;
-        match first_out_of_range(DISTURBANCE_PARAMETERS, &self.disturbance) {
-            None => Ok(()),
-            Some((row, value)) => Err(out_of_range_message(row.path, value, row.unit, &row.range)),
-        }
+        self.disturbance.validate()
     }
 
     /// Builds the contact (profiles → table → creep laws) and the vehicle model on its track

@@ -368,7 +368,7 @@ impl Default for PairingSettings {
                 tolerance: 5.0 * KMH,
                 disturbance: Disturbance {
                     wheelset_lateral_displacement: 1e-4,
-                    wheelset_lateral_velocity: 0.0,
+                    ..Disturbance::default()
                 },
                 min_frequency: 0.5,
                 criteria: MotionCriteria {

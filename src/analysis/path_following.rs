@@ -191,7 +191,7 @@ impl Default for PathFollowingSettings {
             tolerance: 1.0 * KMH,
             disturbance: Disturbance {
                 wheelset_lateral_displacement: 1e-4,
-                wheelset_lateral_velocity: 0.0,
+                ..Disturbance::default()
             },
             min_frequency: 0.5,
             criteria: MotionCriteria::default(),
@@ -227,17 +227,9 @@ impl PathFollowingSettings {
                 self.tolerance
             ));
         }
-        let d = self.disturbance;
-        if !(d.wheelset_lateral_displacement.is_finite()
-            && d.wheelset_lateral_displacement.abs() <= 0.01
-            && d.wheelset_lateral_velocity.is_finite()
-            && d.wheelset_lateral_velocity.abs() <= 1.0)
-        {
-            return Err(format!(
-                "disturbance {} m, {} m/s must be within ±0.01 m and ±1 m/s",
-                d.wheelset_lateral_displacement, d.wheelset_lateral_velocity
-            ));
-        }
+        self.disturbance
+            .validate()
+            .map_err(|e| format!("path following: {e}"))?;
         if !(self.min_frequency.is_finite()
             && self.min_frequency >= 0.0
             && self.min_frequency <= 50.0)
