@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{e4b98f2a-97e8-8c4d-a6c0-6851766604eb}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{cb7576cb-f2d7-86a8-9e9d-966d64a3d42f}" description="Nonlinear lateral dynamics (hunting) of a high-speed railway vehicle with two bogies and four wheelsets on a curved track under aerodynamic load (Wu, Zeng, Lai &amp; Yu, Vehicle System Dynamics 2019; Appendix A): inputs running speed and crosswind, outputs the wheelsets' lateral displacements and yaw angles" author="railhunt contributors" version="0.1.0" copyright="Copyright (c) 2026 The railhunt authors" license="MIT (profiles: Apache-2.0, see resources/profiles)" generationTool="railhunt 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -596,16 +596,16 @@
     <ScalarVariable name="aero.reference_length" valueReference="186" description="L: reference length of the moment coefficients (Eq. (11))" causality="parameter" variability="fixed">
       <Real unit="m" min="0.001" max="100.0" start="3.0"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.case" valueReference="201" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11))" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.case" valueReference="202" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11))" causality="parameter" variability="fixed">
       <Enumeration declaredType="AeroCase" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.moment_signs" valueReference="202" description="sign convention of the roll and yaw moment coefficients" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.moment_signs" valueReference="203" description="sign convention of the roll and yaw moment coefficients" causality="parameter" variability="fixed">
       <Enumeration declaredType="MomentSigns" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.case_number" valueReference="215" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11)) as the Integer item value of AeroCase (aero.case); the same parameter as aero.case: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.case_number" valueReference="216" description="aerodynamic coefficients on the car body (paper 4.1, Table 2, Eq. (11)) as the Integer item value of AeroCase (aero.case); the same parameter as aero.case: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
       <Integer min="1" max="9" start="8"/>
     </ScalarVariable>
-    <ScalarVariable name="aero.moment_signs_number" valueReference="216" description="sign convention of the roll and yaw moment coefficients as the Integer item value of MomentSigns (aero.moment_signs); the same parameter as aero.moment_signs: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+    <ScalarVariable name="aero.moment_signs_number" valueReference="217" description="sign convention of the roll and yaw moment coefficients as the Integer item value of MomentSigns (aero.moment_signs); the same parameter as aero.moment_signs: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="contact.material.young_modulus" valueReference="153" description="E: Young's modulus of wheel and rail" causality="parameter" variability="fixed">
@@ -623,16 +623,16 @@
     <ScalarVariable name="profiles.rail_file_inclination" valueReference="157" description="inclination (slope) that rail profile files already have; builtin rails know their own" causality="parameter" variability="fixed">
       <Real unit="1" min="-0.2" max="0.2" start="0.025"/>
     </ScalarVariable>
-    <ScalarVariable name="profiles.wheel_left" valueReference="206" description="left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (LMA, S1002, R-UIC519-A/B/H/I)" causality="parameter" variability="fixed">
+    <ScalarVariable name="profiles.wheel_left" valueReference="207" description="left wheel profile: a file relative to the resources directory (or absolute), or a builtin name (LMA, S1002, R-UIC519-A/B/H/I)" causality="parameter" variability="fixed">
       <String start="profiles/lma_analytic_sections.txt"/>
     </ScalarVariable>
-    <ScalarVariable name="profiles.wheel_right" valueReference="207" description="right wheel profile (as profiles.wheel_left)" causality="parameter" variability="fixed">
+    <ScalarVariable name="profiles.wheel_right" valueReference="208" description="right wheel profile (as profiles.wheel_left)" causality="parameter" variability="fixed">
       <String start="profiles/lma_analytic_sections.txt"/>
     </ScalarVariable>
-    <ScalarVariable name="profiles.rail_left" valueReference="208" description="left rail profile: a file relative to the resources directory (or absolute), or a builtin name (UIC60, S-UIC519-A)" causality="parameter" variability="fixed">
+    <ScalarVariable name="profiles.rail_left" valueReference="209" description="left rail profile: a file relative to the resources directory (or absolute), or a builtin name (UIC60, S-UIC519-A)" causality="parameter" variability="fixed">
       <String start="profiles/MBench_UIC60_v3.prr"/>
     </ScalarVariable>
-    <ScalarVariable name="profiles.rail_right" valueReference="209" description="right rail profile (as profiles.rail_left)" causality="parameter" variability="fixed">
+    <ScalarVariable name="profiles.rail_right" valueReference="210" description="right rail profile (as profiles.rail_left)" causality="parameter" variability="fixed">
       <String start="profiles/MBench_UIC60_v3.prr"/>
     </ScalarVariable>
     <ScalarVariable name="wheelset_geometry.track_gauge" valueReference="158" description="track gauge between the gauge faces" causality="parameter" variability="fixed">
@@ -668,10 +668,10 @@
     <ScalarVariable name="wheelset_geometry.contact_model.poisson_ratio" valueReference="168" description="nu: Poisson's ratio of the quasi-elastic contact table (below 0.5)" causality="parameter" variability="fixed">
       <Real unit="1" min="0.0" max="0.4999" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset_geometry.contact_model.kind" valueReference="198" description="contact model of the tabulated contact functions" causality="parameter" variability="fixed">
+    <ScalarVariable name="wheelset_geometry.contact_model.kind" valueReference="199" description="contact model of the tabulated contact functions" causality="parameter" variability="fixed">
       <Enumeration declaredType="ContactModelKind" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="wheelset_geometry.contact_model.kind_number" valueReference="212" description="contact model of the tabulated contact functions as the Integer item value of ContactModelKind (wheelset_geometry.contact_model.kind); the same parameter as wheelset_geometry.contact_model.kind: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+    <ScalarVariable name="wheelset_geometry.contact_model.kind_number" valueReference="213" description="contact model of the tabulated contact functions as the Integer item value of ContactModelKind (wheelset_geometry.contact_model.kind); the same parameter as wheelset_geometry.contact_model.kind: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="contact_table.half_width" valueReference="169" description="largest lateral wheelset displacement tabulated on either side; beyond it a step is discarded" causality="parameter" variability="fixed">
@@ -701,187 +701,187 @@
     <ScalarVariable name="track.curve_length" valueReference="177" description="length of the circular curve (kind transition, track.curve_continues false)" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="500.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.kind" valueReference="199" description="kind of track" causality="parameter" variability="fixed">
+    <ScalarVariable name="track.kind" valueReference="200" description="kind of track" causality="parameter" variability="fixed">
       <Enumeration declaredType="TrackKind" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="track.transition_shape" valueReference="200" description="ramp shape of the transitions (kind transition)" causality="parameter" variability="fixed">
+    <ScalarVariable name="track.transition_shape" valueReference="201" description="ramp shape of the transitions (kind transition)" causality="parameter" variability="fixed">
       <Enumeration declaredType="TransitionShape" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="track.curve_continues" valueReference="204" description="the circular curve never ends (kind transition); false: curve_length, then the exit transition, then straight track" causality="parameter" variability="fixed">
+    <ScalarVariable name="track.curve_continues" valueReference="205" description="the circular curve never ends (kind transition); false: curve_length, then the exit transition, then straight track" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
-    <ScalarVariable name="track.kind_number" valueReference="213" description="kind of track as the Integer item value of TrackKind (track.kind); the same parameter as track.kind: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+    <ScalarVariable name="track.kind_number" valueReference="214" description="kind of track as the Integer item value of TrackKind (track.kind); the same parameter as track.kind: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
       <Integer min="1" max="3" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="track.transition_shape_number" valueReference="214" description="ramp shape of the transitions (kind transition) as the Integer item value of TransitionShape (track.transition_shape); the same parameter as track.transition_shape: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
+    <ScalarVariable name="track.transition_shape_number" valueReference="215" description="ramp shape of the transitions (kind transition) as the Integer item value of TransitionShape (track.transition_shape); the same parameter as track.transition_shape: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="fixed">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.y" valueReference="218" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.y" valueReference="219" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.z" valueReference="219" description="vertical displacement of the rail under the wheel, + = up of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.z" valueReference="220" description="vertical displacement of the rail under the wheel, + = up of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.y_dot" valueReference="220" description="rate of the rail's lateral displacement under the wheel of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.y_dot" valueReference="221" description="rate of the rail's lateral displacement under the wheel of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.z_dot" valueReference="221" description="rate of the rail's vertical displacement under the wheel of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.z_dot" valueReference="222" description="rate of the rail's vertical displacement under the wheel of wheelset 1 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.force_x" valueReference="222" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.force_x" valueReference="223" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.force_y" valueReference="223" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.force_y" valueReference="224" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].left.force_z" valueReference="224" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].left.force_z" valueReference="225" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.y" valueReference="225" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.y" valueReference="226" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.z" valueReference="226" description="vertical displacement of the rail under the wheel, + = up of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.z" valueReference="227" description="vertical displacement of the rail under the wheel, + = up of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.y_dot" valueReference="227" description="rate of the rail's lateral displacement under the wheel of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.y_dot" valueReference="228" description="rate of the rail's lateral displacement under the wheel of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.z_dot" valueReference="228" description="rate of the rail's vertical displacement under the wheel of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.z_dot" valueReference="229" description="rate of the rail's vertical displacement under the wheel of wheelset 1 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.force_x" valueReference="229" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.force_x" valueReference="230" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.force_y" valueReference="230" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.force_y" valueReference="231" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[1].right.force_z" valueReference="231" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[1].right.force_z" valueReference="232" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 1, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.y" valueReference="232" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.y" valueReference="233" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.z" valueReference="233" description="vertical displacement of the rail under the wheel, + = up of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.z" valueReference="234" description="vertical displacement of the rail under the wheel, + = up of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.y_dot" valueReference="234" description="rate of the rail's lateral displacement under the wheel of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.y_dot" valueReference="235" description="rate of the rail's lateral displacement under the wheel of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.z_dot" valueReference="235" description="rate of the rail's vertical displacement under the wheel of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.z_dot" valueReference="236" description="rate of the rail's vertical displacement under the wheel of wheelset 2 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.force_x" valueReference="236" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.force_x" valueReference="237" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.force_y" valueReference="237" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.force_y" valueReference="238" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].left.force_z" valueReference="238" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].left.force_z" valueReference="239" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.y" valueReference="239" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.y" valueReference="240" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.z" valueReference="240" description="vertical displacement of the rail under the wheel, + = up of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.z" valueReference="241" description="vertical displacement of the rail under the wheel, + = up of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.y_dot" valueReference="241" description="rate of the rail's lateral displacement under the wheel of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.y_dot" valueReference="242" description="rate of the rail's lateral displacement under the wheel of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.z_dot" valueReference="242" description="rate of the rail's vertical displacement under the wheel of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.z_dot" valueReference="243" description="rate of the rail's vertical displacement under the wheel of wheelset 2 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.force_x" valueReference="243" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.force_x" valueReference="244" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.force_y" valueReference="244" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.force_y" valueReference="245" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[2].right.force_z" valueReference="245" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[2].right.force_z" valueReference="246" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 2, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.y" valueReference="246" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.y" valueReference="247" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.z" valueReference="247" description="vertical displacement of the rail under the wheel, + = up of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.z" valueReference="248" description="vertical displacement of the rail under the wheel, + = up of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.y_dot" valueReference="248" description="rate of the rail's lateral displacement under the wheel of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.y_dot" valueReference="249" description="rate of the rail's lateral displacement under the wheel of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.z_dot" valueReference="249" description="rate of the rail's vertical displacement under the wheel of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.z_dot" valueReference="250" description="rate of the rail's vertical displacement under the wheel of wheelset 3 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.force_x" valueReference="250" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.force_x" valueReference="251" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.force_y" valueReference="251" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.force_y" valueReference="252" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].left.force_z" valueReference="252" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].left.force_z" valueReference="253" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.y" valueReference="253" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.y" valueReference="254" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.z" valueReference="254" description="vertical displacement of the rail under the wheel, + = up of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.z" valueReference="255" description="vertical displacement of the rail under the wheel, + = up of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.y_dot" valueReference="255" description="rate of the rail's lateral displacement under the wheel of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.y_dot" valueReference="256" description="rate of the rail's lateral displacement under the wheel of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.z_dot" valueReference="256" description="rate of the rail's vertical displacement under the wheel of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.z_dot" valueReference="257" description="rate of the rail's vertical displacement under the wheel of wheelset 3 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.force_x" valueReference="257" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.force_x" valueReference="258" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.force_y" valueReference="258" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.force_y" valueReference="259" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[3].right.force_z" valueReference="259" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[3].right.force_z" valueReference="260" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 3, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.y" valueReference="260" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.y" valueReference="261" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.z" valueReference="261" description="vertical displacement of the rail under the wheel, + = up of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.z" valueReference="262" description="vertical displacement of the rail under the wheel, + = up of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.y_dot" valueReference="262" description="rate of the rail's lateral displacement under the wheel of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.y_dot" valueReference="263" description="rate of the rail's lateral displacement under the wheel of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.z_dot" valueReference="263" description="rate of the rail's vertical displacement under the wheel of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.z_dot" valueReference="264" description="rate of the rail's vertical displacement under the wheel of wheelset 4 (left wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.force_x" valueReference="264" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.force_x" valueReference="265" description="longitudinal force of the wheel on its rail, + = forwards; left wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.force_y" valueReference="265" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.force_y" valueReference="266" description="lateral force of the wheel on its rail, + = to the left; left wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].left.force_z" valueReference="266" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].left.force_z" valueReference="267" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); left wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.y" valueReference="267" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.y" valueReference="268" description="lateral displacement of the rail under the wheel, + = to the left of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.z" valueReference="268" description="vertical displacement of the rail under the wheel, + = up of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.z" valueReference="269" description="vertical displacement of the rail under the wheel, + = up of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m" min="-0.05" max="0.05" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.y_dot" valueReference="269" description="rate of the rail's lateral displacement under the wheel of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.y_dot" valueReference="270" description="rate of the rail's lateral displacement under the wheel of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.z_dot" valueReference="270" description="rate of the rail's vertical displacement under the wheel of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.z_dot" valueReference="271" description="rate of the rail's vertical displacement under the wheel of wheelset 4 (right wheel), track frame, added to the irregularity; held over each communication step or moving at its derivative" causality="input" variability="continuous">
       <Real unit="m/s" min="-5.0" max="5.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.force_x" valueReference="271" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.force_x" valueReference="272" description="longitudinal force of the wheel on its rail, + = forwards; right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.force_y" valueReference="272" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.force_y" valueReference="273" description="lateral force of the wheel on its rail, + = to the left; right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="track.wheelset[4].right.force_z" valueReference="273" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
+    <ScalarVariable name="track.wheelset[4].right.force_z" valueReference="274" description="vertical force of the wheel on its rail, + = up (negative while the wheel presses on the rail); right wheel of wheelset 4, canted track frame" causality="output" variability="continuous">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="integrator.step" valueReference="178" description="step of the RK4 method (the paper: 1 ms); a communication step that is not a multiple ends with a shorter step" causality="parameter" variability="tunable">
@@ -899,10 +899,10 @@
     <ScalarVariable name="integrator.min_step" valueReference="190" description="smallest step of the adaptive method before a step is discarded" causality="parameter" variability="tunable">
       <Real unit="s" min="1e-12" max="1.0" start="1e-9"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator.method" valueReference="203" description="time integration method inside each communication step" causality="parameter" variability="tunable">
+    <ScalarVariable name="integrator.method" valueReference="204" description="time integration method inside each communication step" causality="parameter" variability="tunable">
       <Enumeration declaredType="IntegratorMethod" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="integrator.method_number" valueReference="217" description="time integration method inside each communication step as the Integer item value of IntegratorMethod (integrator.method); the same parameter as integrator.method: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="tunable">
+    <ScalarVariable name="integrator.method_number" valueReference="218" description="time integration method inside each communication step as the Integer item value of IntegratorMethod (integrator.method); the same parameter as integrator.method: setting either sets both (for importers that skip Enumeration variables, e.g. libcosim)" causality="parameter" variability="tunable">
       <Integer min="1" max="2" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="disturbance.wheelset_lateral_displacement" valueReference="191" description="lateral displacement added to every wheelset at the start" causality="parameter" variability="fixed">
@@ -911,31 +911,34 @@
     <ScalarVariable name="disturbance.wheelset_lateral_velocity" valueReference="192" description="lateral velocity added to every wheelset at the start" causality="parameter" variability="fixed">
       <Real unit="m/s" min="-1.0" max="1.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.length" valueReference="193" description="length of the synthetic irregularity" causality="parameter" variability="fixed">
+    <ScalarVariable name="disturbance.wheelset_yaw_angle" valueReference="193" description="yaw angle added to every wheelset at the start" causality="parameter" variability="fixed">
+      <Real unit="rad" min="-0.01" max="0.01" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="irregularity.length" valueReference="194" description="length of the synthetic irregularity" causality="parameter" variability="fixed">
       <Real unit="m" min="0.001" max="200000.0" start="3000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.spacing" valueReference="194" description="spacing of the synthetic samples" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.spacing" valueReference="195" description="spacing of the synthetic samples" causality="parameter" variability="fixed">
       <Real unit="m" min="0.05" max="0.5" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.shortest_wavelength" valueReference="195" description="shortest wavelength of the synthetic irregularity" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.shortest_wavelength" valueReference="196" description="shortest wavelength of the synthetic irregularity" causality="parameter" variability="fixed">
       <Real unit="m" min="0.5" max="1000.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.longest_wavelength" valueReference="196" description="longest wavelength of the synthetic irregularity" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.longest_wavelength" valueReference="197" description="longest wavelength of the synthetic irregularity" causality="parameter" variability="fixed">
       <Real unit="m" min="0.5" max="1000.0" start="150.0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.fade_in" valueReference="197" description="length over which the irregularity fades in from the design track" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.fade_in" valueReference="198" description="length over which the irregularity fades in from the design track" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" max="10000.0" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.spectrum" valueReference="210" description="the rails' own irregularity, synthetic from a named spectrum (german-low, german-high, fra-4, fra-5, fra-6) with irregularity.seed; empty: none (the design track, to which the track inputs add); excludes irregularity.file" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.spectrum" valueReference="211" description="the rails' own irregularity, synthetic from a named spectrum (german-low, german-high, fra-4, fra-5, fra-6) with irregularity.seed; empty: none (the design track, to which the track inputs add); excludes irregularity.file" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.file" valueReference="211" description="the rails' own irregularity from a measured file (CSV, docs/irregularities.md), relative to the resources directory or absolute; empty: none; excludes irregularity.spectrum" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.file" valueReference="212" description="the rails' own irregularity from a measured file (CSV, docs/irregularities.md), relative to the resources directory or absolute; empty: none; excludes irregularity.spectrum" causality="parameter" variability="fixed">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="irregularity.seed" valueReference="274" description="seed of the synthetic irregularity (irregularity.spectrum): the same seed gives the same track on any machine" causality="parameter" variability="fixed">
+    <ScalarVariable name="irregularity.seed" valueReference="275" description="seed of the synthetic irregularity (irregularity.spectrum): the same seed gives the same track on any machine" causality="parameter" variability="fixed">
       <Integer min="0" max="2147483647" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="start_from_quasi_static" valueReference="205" description="start from the quasi-static curving state at the initial vehicle.v and wind.v (Newton's method); false: from the centred state. The disturbance is added in both cases" causality="parameter" variability="fixed">
+    <ScalarVariable name="start_from_quasi_static" valueReference="206" description="start from the quasi-static curving state at the initial vehicle.v and wind.v (Newton's method); false: from the centred state. The disturbance is added in both cases" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>

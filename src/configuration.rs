@@ -41,6 +41,10 @@ pub struct Disturbance {
     pub wheelset_lateral_displacement: f64,
     /// Lateral velocity added to every wheelset, m/s. Default 0.
     pub wheelset_lateral_velocity: f64,
+    /// Yaw angle added to every wheelset, rad. Default 0: the paper's disturbance is read as
+    /// lateral (§2.4 does not say); a yaw start excites the same kinematic mode from its other
+    /// coordinate, which tells a limit cycle that depends on how it was started.
+    pub wheelset_yaw_angle: f64,
 }
 
 impl Default for Disturbance {
@@ -48,6 +52,7 @@ impl Default for Disturbance {
         Disturbance {
             wheelset_lateral_displacement: 1e-3,
             wheelset_lateral_velocity: 0.0,
+            wheelset_yaw_angle: 0.0,
         }
     }
 }
@@ -66,6 +71,9 @@ impl Disturbance {
         for i in index::WHEELSET_Y {
             state[i] += self.wheelset_lateral_displacement;
             state[index::rate(i)] += self.wheelset_lateral_velocity;
+        }
+        for i in index::WHEELSET_PSI {
+            state[i] += self.wheelset_yaw_angle;
         }
     }
 }
@@ -97,6 +105,18 @@ pub const DISTURBANCE_PARAMETERS: &[Real<Disturbance>] = &[
         ),
         "lateral velocity added to every wheelset at the start",
         wheelset_lateral_velocity
+    ),
+    real!(
+        Disturbance,
+        "disturbance.wheelset_yaw_angle",
+        Radian,
+        Range::between(
+            -0.01,
+            0.01,
+            "a small disturbance: a hunting wheelset yaws a few mrad"
+        ),
+        "yaw angle added to every wheelset at the start",
+        wheelset_yaw_angle
     ),
 ];
 
@@ -273,5 +293,31 @@ impl Configuration {
             Some(irregularity) => model.with_irregularity(irregularity),
             None => model,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::vehicle::state::STATE_COUNT;
+
+    #[test]
+    fn the_disturbance_moves_only_the_wheelsets_coordinates_it_names() {
+        let disturbance = Disturbance {
+            wheelset_lateral_displacement: 1e-3,
+            wheelset_lateral_velocity: 0.02,
+            wheelset_yaw_angle: 2e-3,
+        };
+        let mut state = [0.0; STATE_COUNT];
+        disturbance.apply(&mut state);
+        let mut expected = [0.0; STATE_COUNT];
+        for i in index::WHEELSET_Y {
+            expected[i] = 1e-3;
+            expected[index::rate(i)] = 0.02;
+        }
+        for i in index::WHEELSET_PSI {
+            expected[i] = 2e-3;
+        }
+        assert_eq!(state, expected);
     }
 }

@@ -20,6 +20,8 @@ pub enum Unit {
     One,
     /// Metre.
     Metre,
+    /// Radian (an angle).
+    Radian,
     /// Second.
     Second,
     /// Metre per second.
@@ -50,6 +52,7 @@ impl Unit {
         match self {
             Unit::One => "1",
             Unit::Metre => "m",
+            Unit::Radian => "rad",
             Unit::Second => "s",
             Unit::MetrePerSecond => "m/s",
             Unit::MetrePerSecondSquared => "m/s2",
@@ -69,6 +72,7 @@ impl Unit {
         match self {
             Unit::One => "1",
             Unit::Metre => "m",
+            Unit::Radian => "rad",
             Unit::Second => "s",
             Unit::MetrePerSecond => "m/s",
             Unit::MetrePerSecondSquared => "m/s²",
@@ -100,7 +104,7 @@ impl Unit {
             Unit::Metre => 0.001,
             Unit::Pascal => 1e9,
             Unit::MetrePerSecondSquared | Unit::KilogramPerCubicMetre => 0.1,
-            Unit::Second | Unit::MetrePerSecond => 1e-6,
+            Unit::Radian | Unit::Second | Unit::MetrePerSecond => 1e-6,
         }
     }
 }
