@@ -213,12 +213,11 @@ impl CaseFile {
     /// Parses and validates a case file's text; names must not repeat or shadow a paper case.
     pub fn parse(text: &str) -> Result<Vec<StabilityCase>, String> {
         let file: CaseFile = toml::from_str(text).map_err(|e| e.to_string())?;
-        for case in &file.cases {
-            case.validate()?;
-        }
         let paper: Vec<String> = paper_cases().into_iter().map(|c| c.name).collect();
-        check_user_names(
-            file.cases.iter().map(|c| c.name.as_str()),
+        check_user_entries(
+            &file.cases,
+            StabilityCase::validate,
+            |case| &case.name,
             &paper,
             "case",
             "a paper case",
@@ -232,16 +231,22 @@ impl CaseFile {
     }
 }
 
-/// Checks the names of the entries of a user's file (cases, pairs): each appears once and none
-/// is taken by a built-in entry (`builtin`, described as `builtin_kind`).
-pub(crate) fn check_user_names<'a>(
-    names: impl IntoIterator<Item = &'a str>,
+/// Checks the entries of a user's file (cases, pairs): each on its own (`validate`), then
+/// their names (`name`): each appears once and none is taken by a built-in entry (`builtin`,
+/// described as `builtin_kind`).
+pub(crate) fn check_user_entries<T>(
+    entries: &[T],
+    validate: impl Fn(&T) -> Result<(), String>,
+    name: impl Fn(&T) -> &str,
     builtin: &[String],
     kind: &str,
     builtin_kind: &str,
 ) -> Result<(), String> {
+    for entry in entries {
+        validate(entry)?;
+    }
     let mut seen: Vec<&str> = Vec::new();
-    for name in names {
+    for name in entries.iter().map(name) {
         if builtin.iter().any(|b| b == name) {
             return Err(format!(
                 "{kind} name '{name}' is {builtin_kind}; choose another name"

@@ -43,7 +43,7 @@
 //! results do not depend on the number of threads.
 
 use crate::aero::AeroModel;
-use crate::analysis::cases::{check_user_names, read_user_file, LinearSettings, StabilityCase};
+use crate::analysis::cases::{check_user_entries, read_user_file, LinearSettings, StabilityCase};
 use crate::analysis::equilibrium::{linear_critical_speed, quasi_static_state_along, Mode};
 use crate::analysis::modes::{coordinate_inertias, energy_shares, mode_shapes, EnergyShares};
 use crate::analysis::path_following::{
@@ -276,12 +276,11 @@ impl PairFile {
     /// Parses and validates a pair file's text; names must not repeat or shadow a built-in pair.
     pub fn parse(text: &str) -> Result<Vec<PairDefinition>, String> {
         let file: PairFile = toml::from_str(text).map_err(|e| e.to_string())?;
-        for pair in &file.pairs {
-            pair.validate()?;
-        }
         let builtin: Vec<String> = builtin_pairs().into_iter().map(|p| p.name).collect();
-        check_user_names(
-            file.pairs.iter().map(|p| p.name.as_str()),
+        check_user_entries(
+            &file.pairs,
+            PairDefinition::validate,
+            |pair| &pair.name,
             &builtin,
             "pair",
             "a built-in pair",
