@@ -246,6 +246,7 @@ fn dynamics_json(dynamics: &DynamicsFigures) -> serde_json::Map<String, serde_js
         "realtime_rk4_1ms": round(dynamics.realtime_rk4, 1),
         "realtime_adaptive": finite_or_null(round(dynamics.realtime_adaptive, 1)),
         "adaptive_relative_tolerance": finite_or_null(dynamics.adaptive_tolerance),
+        "realtime_adaptive_rtol_1e-6": finite_or_null(round(dynamics.realtime_adaptive_default, 1)),
         "limit_cycle_speed_kmh": LIMIT_CYCLE_SPEED_KMH,
         "limit_cycle_amplitude_mm": round(dynamics.amplitude * 1e3, 4),
     }))
@@ -280,6 +281,10 @@ fn print_dynamics(dynamics: &DynamicsFigures) {
         "Dormand–Prince 5(4) at relative tolerance {:e}: {:8.1} × real time",
         dynamics.adaptive_tolerance, dynamics.realtime_adaptive
     );
+    println!(
+        "Dormand–Prince 5(4) at its default relative tolerance 1e-6: {:8.1} × real time",
+        dynamics.realtime_adaptive_default
+    );
 }
 
 /// Speed of the limit cycle the dynamics figures are measured on, km/h: 300 km/h, the speed of
@@ -312,6 +317,8 @@ struct DynamicsFigures {
     realtime_rk4: f64,
     realtime_adaptive: f64,
     adaptive_tolerance: f64,
+    /// At the default tolerances (relative 1e-6, absolute 1e-9).
+    realtime_adaptive_default: f64,
     amplitude: f64,
 }
 
@@ -453,6 +460,8 @@ fn bench_dynamics() -> Result<DynamicsFigures, String> {
             }
         }
     }
+    let realtime_adaptive_default = run_for(&model, adaptive(1e-6), &cycle, inputs, seconds)
+        .map_or(f64::NAN, |(_, wall)| seconds / wall);
     Ok(DynamicsFigures {
         rhs_ns,
         rhs_irregular_ns,
@@ -460,6 +469,7 @@ fn bench_dynamics() -> Result<DynamicsFigures, String> {
         realtime_rk4,
         realtime_adaptive: chosen.1,
         adaptive_tolerance: chosen.0,
+        realtime_adaptive_default,
         amplitude,
     })
 }
