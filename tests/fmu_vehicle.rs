@@ -1444,3 +1444,18 @@ fn the_irregularity_seed_is_an_integer_parameter_that_refuses_values_outside_its
         "{message}"
     );
 }
+
+#[test]
+fn a_missing_irregularity_file_fails_the_initialization_by_name_and_a_reset_recovers() {
+    let mut fmu = Fmu::new();
+    fmu.set_string("irregularity.file", "no-such-track.csv");
+    assert_eq!(fmu.initialize(), Fmi2Status::Error);
+    let message = fmu.last_message();
+    assert!(message.contains("no-such-track.csv"), "{message}");
+    // SAFETY: a live component.
+    assert_eq!(unsafe { fmu::fmi2Reset(fmu.component) }, Fmi2Status::Ok);
+    fmu.set_string("irregularity.file", "");
+    assert_eq!(fmu.initialize(), Fmi2Status::Ok, "{}", fmu.last_message());
+    fmu.step(1e-3, 300.0 / 3.6, 0.0);
+    assert!(fmu.real(STATE_TABLE[0].name).is_finite());
+}
