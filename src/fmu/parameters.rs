@@ -387,7 +387,7 @@ impl RealParameter {
         REAL_SECTIONS[self.section].rows.row(self.row)
     }
 
-    /// Structured name, the path in the parameter file, e.g. `vehicle.wheelset.mass`.
+    /// Structured name, e.g. `vehicle.wheelset.mass` (see [`Real::path`]).
     pub fn name(self) -> &'static str {
         self.declared().path
     }
