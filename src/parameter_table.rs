@@ -3,7 +3,7 @@
 //! reason, a description, and how it is read and written. Its default is not part of it: the
 //! defaults live in `Configuration::default` and are read through the accessor.
 //!
-//! Tables of [`Real`] rows are declared with [`real`] beside the records they describe (the
+//! Tables of [`Real`] rows are declared with the `real!` macro beside the records they describe (the
 //! vehicle in `vehicle::parameters`, the contact material in `contact::material`, the curve in
 //! `track`, …). From the rows come the validation of each record ([`first_out_of_range`],
 //! [`check_record`]), the FMU's parameter variables (their `unit`, `min`, `max`,

@@ -1,6 +1,6 @@
 //! Rigid two-dimensional wheel–rail contact geometry of a wheelset on its two rails (paper §2.2.1,
 //! §3), and the placement and node evaluation that the quasi-elastic contact
-//! ([`super::elastic`], [`ContactSolver::solve_quasi_elastic`]) builds on (`docs/contact.md`).
+//! ([`super::elastic`], [`ContactSolver::solve_quasi_elastic`](super::solver::ContactSolver::solve_quasi_elastic)) builds on (`docs/contact.md`).
 //!
 //! For each lateral displacement `y` of the wheelset relative to the track, the wheelset roll `φ`
 //! and the height of its axle are solved so that both wheels touch their rails, and for each side
@@ -28,8 +28,8 @@
 //! rail has in the track; the profile is rotated by the difference `atan(n_track) − atan(n_file)`
 //! towards the track centre, so an inclined file is never inclined twice. The shipped rails
 //! are both inclined in their files: the Manchester-benchmark UIC60 by 1:40
-//! ([`MBENCH_UIC60_PROFILE_INCLINATION`]), the EN 15302 Annex D rail S-UIC519-A by 1:20
-//! ([`S_UIC519_A_PROFILE_INCLINATION`]). The gauge measuring point is then found on the placed
+//! ([`MBENCH_UIC60_PROFILE_INCLINATION`](super::setup::MBENCH_UIC60_PROFILE_INCLINATION)), the EN 15302 Annex D rail S-UIC519-A by 1:20
+//! ([`S_UIC519_A_PROFILE_INCLINATION`](super::setup::S_UIC519_A_PROFILE_INCLINATION)). The gauge measuring point is then found on the placed
 //! rail, `gauge_measuring_depth` below its highest point (EN 13848-1).
 //!
 //! # Method

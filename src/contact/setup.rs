@@ -39,7 +39,7 @@ pub struct ContactSetup {
     pub rail_profile_inclination: f64,
     /// The contact model of the tabulated contact functions the equations of motion use:
     /// quasi-elastic by default ([`ContactModel`]; `docs/contact.md`). The rigid contact is
-    /// always solved as well ([`ContactSolver::solve`]), for the jumps of issue 2 and the
+    /// always solved as well ([`ContactSolver::solve`](super::solver::ContactSolver::solve)), for the jumps of issue 2 and the
     /// EN 15302 conicity.
     pub contact_model: ContactModel,
 }

@@ -1,6 +1,6 @@
 //! The C types of the FMI 2.0 ABI: `fmi2TypesPlatform.h` and the callback types of
 //! `fmi2FunctionTypes.h` (FMI 2.0.4 §2.1.2, §2.1.5). A leaf module: [`ffi`](super::ffi),
-//! [`instance`](super::instance) and [`logging`](super::logging) build on it, it imports none
+//! `instance` and `logging` build on it, it imports none
 //! of them.
 
 use std::ffi::{c_char, c_int, c_uint, c_void};

@@ -10,7 +10,7 @@
 //! - [`variables`]: the variable table (inputs `vehicle.v`, `wind.v`; outputs y, ψ and their
 //!   rates of the four wheelsets; locals: the other states, per-wheel forces, Q/P, unloading,
 //!   aerodynamic loads) and the value-reference map;
-//! - [`bench`]: the cost of the FMI layer per communication step.
+//! - [`mod@bench`]: the cost of the FMI layer per communication step.
 //!
 //! # Behaviour
 //!

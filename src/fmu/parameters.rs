@@ -99,7 +99,7 @@ const DEFAULT_LAYOUT: (f64, f64, f64, f64) = (100.0, 300.0, 500.0, 300.0);
 
 impl TrackParameters {
     /// The parameters of `track`, on `fallback`'s curve if it has none; the values a track
-    /// kind does not have are [`DEFAULT_LAYOUT`]'s.
+    /// kind does not have are `DEFAULT_LAYOUT`'s.
     pub fn of(track: &Track, fallback: CurveGeometry) -> Self {
         let (lead_in, entry_transition, curve_length, exit_transition) = DEFAULT_LAYOUT;
         let with_curve = |kind, curve: CurveGeometry| Self {

@@ -5,7 +5,7 @@
 //! On N samples of spacing Δs the wavenumbers are Ω_k = k·ΔΩ with ΔΩ = 2π/(N·Δs); inside the
 //! wavelength band each cosine has the amplitude √(2·S(Ω_k)·ΔΩ), so that its variance S·ΔΩ is
 //! the spectrum's share of that wavenumber interval, and outside it none. The phases come from
-//! [`SplitMix64`](crate::random::SplitMix64) seeded with the user's seed and the component, and the FFT is the scalar
+//! [`SplitMix64`] seeded with the user's seed and the component, and the FFT is the scalar
 //! one of `rustfft`: the same seed gives the same track, bit for bit, on any machine and with
 //! any number of threads.
 

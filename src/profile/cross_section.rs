@@ -22,7 +22,7 @@ pub const MIN_WIDTH_M: f64 = 0.020;
 /// Largest allowed width (`y` range) of a profile, 300 mm (in metres). A standard wheel tread
 /// is 135-140 mm wide and a rail head about 72 mm; values far outside indicate a wrong unit.
 pub const MAX_WIDTH_M: f64 = 0.300;
-/// Largest profile file [`read_profile`] accepts, 64 MiB.
+/// Largest profile file [`read_profile`](super::read_profile) accepts, 64 MiB.
 pub const MAX_FILE_BYTES: u64 = 64 * 1024 * 1024;
 
 /// Whether a profile describes a wheel or a rail.
@@ -54,7 +54,7 @@ pub enum SourceFrame {
     TableMmZUp,
     /// Points handed to [`Profile::from_points`], already in metres with `z` upward.
     MetresZUp,
-    /// Analytic section table ([`analytic`]) in millimetres with the radial `F` positive
+    /// Analytic section table ([`analytic`](super::analytic)) in millimetres with the radial `F` positive
     /// outward (towards a larger wheel radius); `z = −F`.
     AnalyticSectionsMm,
 }
@@ -76,7 +76,7 @@ impl fmt::Display for SourceFrame {
 
 /// A validated wheel or rail cross-section profile, a polyline in the lateral-vertical plane.
 ///
-/// Convention (see the [module documentation](self)): points in metres, `y` strictly
+/// Convention (see the documentation of [`crate::profile`]): points in metres, `y` strictly
 /// increasing and as in the source after its own mirroring, `z` positive upward.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Profile {
@@ -101,7 +101,7 @@ impl Profile {
     }
 
     /// Name of the profile: the file name for profiles read from files, the label given to
-    /// [`Profile::from_points`], or the standard's name for the [`builtin`] profiles.
+    /// [`Profile::from_points`], or the standard's name for the [`builtin`](super::builtin) profiles.
     pub fn name(&self) -> &str {
         &self.name
     }
@@ -118,7 +118,7 @@ impl Profile {
     }
 
     /// The analytic sections of a profile read from a section table
-    /// ([`parse_analytic_sections`]), which the points were sampled from; `None` for a
+    /// ([`parse_analytic_sections`](super::parse_analytic_sections)), which the points were sampled from; `None` for a
     /// profile given by points.
     pub fn analytic(&self) -> Option<&AnalyticProfile> {
         self.analytic.as_ref()

@@ -102,8 +102,8 @@ impl Section {
     }
 }
 
-/// A wheel profile defined by arcs and lines, evaluated exactly (see the
-/// [module documentation](self)).
+/// A wheel profile defined by arcs and lines, evaluated exactly (the conventions are those of
+/// the module `profile::sections`, the file format that of [`crate::profile::analytic`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AnalyticProfile {
     pub(super) sections: Vec<Section>,

@@ -26,7 +26,7 @@
 //! lift and roll the wheelset rigidly. The rates and accelerations follow by differentiating
 //! in time with `u̇_σ = ẏ_w − ẏ_σ`: the terms proportional to ẏ_w and ÿ_w keep the form of the
 //! table's (their coefficients are the slopes `½(e_L' + e_R')` and `(e_L' − e_R')/(2b)`), the
-//! rest is [`RailKinematics`].
+//! rest is `RailKinematics`.
 
 use super::wheel_rail::{CreepLaw, InvalidSample, WheelRailContact};
 use super::wheelset::RailKinematics;
