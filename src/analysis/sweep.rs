@@ -730,7 +730,7 @@ impl Sweep {
             let spec = &self.spec.running_stability;
             match spec.frequency_hz.or(row.hunting_hz).or(row.linear_hz) {
                 None => errors.push(
-                    "running stability: no hunting frequency for the filter's f0 (no v_h and no                      linear critical speed in the range); set [running_stability] frequency_hz"
+                    "running stability: no hunting frequency for the filter's f0 (no v_h and no linear critical speed in the range); set [running_stability] frequency_hz"
                         .to_string(),
                 ),
                 Some(frequency) => {

@@ -137,6 +137,26 @@ impl CubicSpline {
     }
 }
 
+/// The cubic `[c0, c1, c2, c3]` (coefficients of `t⁰ … t³`) at offset `t` from its interval's
+/// start, by Horner's scheme.
+#[inline(always)]
+pub fn cubic([c0, c1, c2, c3]: [f64; 4], t: f64) -> f64 {
+    c0 + t * (c1 + t * (c2 + t * c3))
+}
+
+/// The cubic `[c0, c1, c2, c3]` at offset `t` with its first and second derivatives in `t`:
+/// what the right-hand side evaluates of the contact table's and the irregularity's
+/// polynomials.
+#[inline(always)]
+pub fn cubic_with_derivatives(coefficients: [f64; 4], t: f64) -> [f64; 3] {
+    let [_, c1, c2, c3] = coefficients;
+    [
+        cubic(coefficients, t),
+        c1 + t * (2.0 * c2 + 3.0 * t * c3),
+        2.0 * c2 + 6.0 * t * c3,
+    ]
+}
+
 /// Coefficients of the cubic Hermite polynomial on an interval of width `h` with end values
 /// `y0, y1` and end slopes `m0, m1`.
 fn hermite_coefficients(h: f64, y0: f64, y1: f64, m0: f64, m1: f64) -> [f64; 4] {

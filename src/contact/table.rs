@@ -29,7 +29,7 @@ use super::setup::ContactModel;
 use super::solution::QuasiElasticSample;
 use super::solution::{GeometryError, SideContact, WheelsetContact};
 use super::solver::ContactSolver;
-use super::spline::CubicSpline;
+use super::spline::{cubic, cubic_with_derivatives, CubicSpline};
 use crate::parameter_table::{check_record, real, Range, Real};
 use std::fmt;
 
@@ -773,12 +773,7 @@ impl Functions {
             let end_arm = sigma * arm;
             let end =
                 std::array::from_fn(|power| row[AXLE_HEIGHT][power] + end_arm * row[ROLL][power]);
-            let [_, c1, c2, c3] = end;
-            wheels.ends[k] = [
-                cubic(end, t),
-                c1 + t * (2.0 * c2 + 3.0 * t * c3),
-                2.0 * c2 + 6.0 * t * c3,
-            ];
+            wheels.ends[k] = cubic_with_derivatives(end, t);
             wheels.sides[k] = side_contact(row, base, t);
         }
         Ok(wheels)
@@ -791,8 +786,8 @@ impl Functions {
         let row = &self.coefficients[interval];
         let value = |channel: usize| cubic(row[channel], t);
         let derivatives = |channel: usize| {
-            let [_, c1, c2, c3] = row[channel];
-            [c1 + t * (2.0 * c2 + 3.0 * t * c3), 2.0 * c2 + 6.0 * t * c3]
+            let [_, slope, curvature] = cubic_with_derivatives(row[channel], t);
+            [slope, curvature]
         };
         let side = |base: usize| side_contact(row, base, t);
         Ok(ContactLookup {
@@ -807,12 +802,6 @@ impl Functions {
             height_derivatives: derivatives(AXLE_HEIGHT),
         })
     }
-}
-
-/// The cubic `[c0, c1, c2, c3]` at offset `t` from its interval's start.
-#[inline(always)]
-fn cubic([c0, c1, c2, c3]: [f64; 4], t: f64) -> f64 {
-    c0 + t * (c1 + t * (c2 + t * c3))
 }
 
 /// One wheel's contact from the channels of `row` from `base` (`LEFT` or `RIGHT`) at offset

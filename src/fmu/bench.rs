@@ -306,7 +306,7 @@ pub fn measure_step_overhead(settings: &OverheadSettings) -> Result<StepOverhead
     let mut track_inputs = vec![SPEED, WIND];
     track_inputs.extend(&rail_references);
     let first_order = vec![1; rail_references.len()];
-    let mut track_values = vec![0.0; OUTPUT_COUNT + 28];
+    let mut track_values = vec![0.0; track_outputs.len()];
 
     let input_references = [SPEED, WIND];
     let input_values = [inputs.speed, inputs.crosswind];

@@ -17,7 +17,7 @@ pub mod synthesis;
 
 pub use spectrum::{Component, FraClass, TrackSpectrum, WavelengthBand};
 
-use crate::contact::spline::CubicSpline;
+use crate::contact::spline::{cubic_with_derivatives, CubicSpline};
 
 /// The rails' displacement from their design position at one distance along the track, in the
 /// (canted) track frame: lateral y to the left, vertical z up, m, and their derivatives along
@@ -240,10 +240,9 @@ impl Irregularity {
         let interval = &self.rails[self.interval(s)];
         let t = s - interval.start;
         let mut rails = [[0.0; 4]; 3];
-        for (rail, &[c0, c1, c2, c3]) in interval.polynomials.iter().enumerate() {
-            rails[0][rail] = c0 + t * (c1 + t * (c2 + t * c3));
-            rails[1][rail] = c1 + t * (2.0 * c2 + 3.0 * t * c3);
-            rails[2][rail] = 2.0 * c2 + 6.0 * t * c3;
+        for (rail, &polynomial) in interval.polynomials.iter().enumerate() {
+            [rails[0][rail], rails[1][rail], rails[2][rail]] =
+                cubic_with_derivatives(polynomial, t);
         }
         rails
     }

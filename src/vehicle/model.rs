@@ -855,11 +855,12 @@ impl VehicleModel {
     }
 
     /// The generalised coordinates and velocities of every body (the suspension's order,
-    /// [`coordinate`]), written straight into the suspension's `inputs`: each wheelset's lateral displacement and yaw from the state, its
-    /// vertical displacement and roll from the contact table at that displacement, relative
-    /// to the rails on an irregular track ([`rails::lookup_on_rails`]; written to `lookups`,
-    /// which come in at their default: zero rail kinematics), the five coordinates of the
-    /// frames and the car body, and the series points.
+    /// [`coordinate`]), written straight into the suspension's `inputs`: each wheelset's
+    /// lateral displacement and yaw from the state, its vertical displacement and roll from the
+    /// contact table at that displacement, relative to the rails on an irregular track
+    /// ([`rails::lookup_on_rails`]; written to `lookups`, which come in at their default: zero
+    /// rail kinematics), the five coordinates of the frames and the car body, and the series
+    /// points.
     #[inline(always)]
     fn gather_coordinates(
         &self,
