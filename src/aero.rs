@@ -291,7 +291,7 @@ pub enum MomentSignConvention {
 
 /// Air density and the reference area and length of Eq. (11), which the paper does not give.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct AeroParameters {
     /// Air density ρ (kg/m³); default [`ISA_SEA_LEVEL_AIR_DENSITY`].
     pub air_density: f64,

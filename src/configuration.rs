@@ -302,6 +302,36 @@ mod tests {
     use crate::vehicle::state::STATE_COUNT;
 
     #[test]
+    fn a_partial_section_keeps_the_defaults_of_the_fields_it_leaves_out() {
+        let text =
+            "[contact]\nfriction_coefficient = 0.4\n[contact.material]\npoisson_ratio = 0.28\n\
+                    [aero.parameters]\nair_density = 1.2\n";
+        let configuration = Configuration::from_text(text, FileFormat::Toml).unwrap();
+        let defaults = Configuration::default();
+        assert_eq!(configuration.contact.friction_coefficient, 0.4);
+        assert_eq!(configuration.contact.material.poisson_ratio, 0.28);
+        assert_eq!(
+            configuration.contact.material.young_modulus_pa,
+            defaults.contact.material.young_modulus_pa
+        );
+        assert_eq!(configuration.aero.parameters.air_density, 1.2);
+        assert_eq!(
+            configuration.aero.parameters.reference_area,
+            defaults.aero.parameters.reference_area
+        );
+    }
+
+    #[test]
+    fn a_dimensionless_value_out_of_range_is_reported_without_a_unit() {
+        let text = "[integrator]\nmethod = \"dormand-prince\"\n[integrator.tolerances]\nrelative = 1e-20\n";
+        let message = Configuration::from_text(text, FileFormat::Toml).unwrap_err();
+        assert!(
+            message.contains("`relative_tolerance` = 1e-20 is not allowed"),
+            "{message}"
+        );
+    }
+
+    #[test]
     fn the_disturbance_moves_only_the_wheelsets_coordinates_it_names() {
         let disturbance = Disturbance {
             wheelset_lateral_displacement: 1e-3,

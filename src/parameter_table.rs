@@ -410,8 +410,12 @@ impl<P> Section<P> {
 /// A value outside its declared range: the message names the path, the value, the unit, what is
 /// allowed and why.
 pub fn out_of_range_message(path: &str, value: f64, unit: Unit, range: &Range) -> String {
+    let unit = match unit {
+        Unit::One => String::new(),
+        unit => format!(" {unit}"),
+    };
     format!(
-        "`{path}` = {} {unit} is not allowed: it must be {range} ({})",
+        "`{path}` = {}{unit} is not allowed: it must be {range} ({})",
         number(value),
         range.reason
     )

@@ -53,7 +53,7 @@ const MAX_LINEAR_FORCE: f64 = 1.0e150;
 /// the Shen–Hedrick–Elkins model in hunting and critical-speed studies. A lower value saturates the
 /// creep forces earlier; users studying wet or contaminated rails should lower it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct ContactParameters {
     /// Elastic constants of wheel and rail.
     pub material: ContactMaterial,

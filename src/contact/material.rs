@@ -71,7 +71,7 @@ impl std::error::Error for ContactError {}
 /// Dynamics*, 2006): E = 2.1·10¹¹ Pa, ν = 0.3, and the shear modulus of an isotropic solid
 /// G = E / (2(1 + ν)) ≈ 8.08·10¹⁰ Pa.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct ContactMaterial {
     /// Young's modulus E, Pa (`young_modulus`, the FMU's name, is read too).
     #[serde(alias = "young_modulus")]
