@@ -299,6 +299,9 @@ impl Configuration {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::random::SplitMix64;
+    use crate::vehicle::model::{Inputs, InstructionSet};
+    use crate::vehicle::state::index;
     use crate::vehicle::state::STATE_COUNT;
 
     #[test]
@@ -349,5 +352,63 @@ mod tests {
             expected[i] = 2e-3;
         }
         assert_eq!(state, expected);
+    }
+
+    /// The right-hand side is the same bit for bit whichever instructions run it: the
+    /// processor's best set (AVX2 and FMA on the machines the project is tested on) against
+    /// the baseline, on states from rest to flange contact and lifted wheels on the paper's
+    /// curve, at speeds and crosswinds over the analyses' range.
+    #[test]
+    fn every_instruction_set_gives_the_same_right_hand_side_bit_for_bit() {
+        let model = Configuration::default()
+            .build_model(std::path::Path::new("."))
+            .unwrap();
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            assert_eq!(model.instruction_set(), InstructionSet::Avx2Fma);
+        }
+        let mut random = SplitMix64::new(18);
+        let mut uniform = |half_width: f64| half_width * (2.0 * random.next_f64() - 1.0);
+        let (mut evaluated, mut lifted) = (0, 0);
+        for case in 0..400 {
+            let mut state = [0.0; STATE_COUNT];
+            let amplitude = 1.2e-3 * (case % 9) as f64;
+            for i in 0..4 {
+                state[index::WHEELSET_Y[i]] = uniform(amplitude);
+                state[index::rate(index::WHEELSET_Y[i])] = uniform(1.5);
+                state[index::WHEELSET_PSI[i]] = uniform(5e-3);
+                state[index::rate(index::WHEELSET_PSI[i])] = uniform(0.1);
+            }
+            state[index::DISTANCE] = uniform(500.0).abs();
+            let inputs = Inputs::steady(50.0 + uniform(40.0).abs() * 2.5, uniform(20.0));
+            let mut baseline = [0.0; STATE_COUNT];
+            let mut best = [0.0; STATE_COUNT];
+            let time = 0.0;
+            let first = model.derivatives_with(
+                InstructionSet::Baseline,
+                time,
+                &state,
+                &inputs,
+                &mut baseline,
+            );
+            let second = model.derivatives(time, &state, &inputs, &mut best);
+            assert_eq!(first.is_ok(), second.is_ok(), "state {case}");
+            if first.is_ok() {
+                evaluated += 1;
+                assert_eq!(
+                    baseline.map(f64::to_bits),
+                    best.map(f64::to_bits),
+                    "state {case}"
+                );
+                lifted += model
+                    .diagnostics(time, &state, &inputs)
+                    .unwrap()
+                    .lifted_wheels;
+            }
+        }
+        // The states reach the flange and lift wheels, not only the tread.
+        assert!(evaluated > 300, "{evaluated} states evaluated");
+        assert!(lifted > 0, "no wheel lifted");
     }
 }

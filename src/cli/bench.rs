@@ -236,6 +236,7 @@ fn report_dynamics(json: bool) -> Result<(), String> {
 /// The JSON keys of the time-integration figures.
 fn dynamics_json(dynamics: &DynamicsFigures) -> serde_json::Map<String, serde_json::Value> {
     keys(serde_json::json!({
+        "instruction_set": dynamics.instruction_set,
         "rhs_ns": round(dynamics.rhs_ns, 1),
         "rhs_irregular_ns": round(dynamics.rhs_irregular_ns, 1),
         "rhs_design_same_state_ns": round(dynamics.rhs_design_same_state_ns, 1),
@@ -263,8 +264,8 @@ fn keys(object: serde_json::Value) -> serde_json::Map<String, serde_json::Value>
 /// The table lines of the time-integration figures.
 fn print_dynamics(dynamics: &DynamicsFigures) {
     println!(
-        "right-hand side of the vehicle equations: {:8.1} ns",
-        dynamics.rhs_ns
+        "right-hand side of the vehicle equations: {:8.1} ns ({} instructions)",
+        dynamics.rhs_ns, dynamics.instruction_set
     );
     println!(
         "the same on rails moved by the irregularity: {:8.1} ns ({:+.1} % against the design track at the same state, {:.1} ns)",
@@ -311,6 +312,8 @@ fn bench_critical_speeds() -> Result<f64, String> {
 
 /// Figures of the time integration of the full model.
 struct DynamicsFigures {
+    /// The instructions the right-hand side ran with (`InstructionSet::name`).
+    instruction_set: &'static str,
     rhs_ns: f64,
     rhs_irregular_ns: f64,
     rhs_design_same_state_ns: f64,
@@ -463,6 +466,7 @@ fn bench_dynamics() -> Result<DynamicsFigures, String> {
     let realtime_adaptive_default = run_for(&model, adaptive(1e-6), &cycle, inputs, seconds)
         .map_or(f64::NAN, |(_, wall)| seconds / wall);
     Ok(DynamicsFigures {
+        instruction_set: model.instruction_set().name(),
         rhs_ns,
         rhs_irregular_ns,
         rhs_design_same_state_ns,

@@ -369,7 +369,7 @@ impl ContactTable {
 
     /// Interpolated contact state at lateral displacement `y` (m) of the functions of the
     /// equations of motion; outside the table an error.
-    #[inline]
+    #[inline(always)]
     pub fn lookup(&self, y: f64) -> Result<ContactLookup, OutOfTable> {
         self.equations.lookup(y)
     }
@@ -780,7 +780,7 @@ impl Functions {
     }
 
     /// Interpolated contact state at `y` (m); outside the table an error.
-    #[inline]
+    #[inline(always)]
     fn lookup(&self, y: f64) -> Result<ContactLookup, OutOfTable> {
         let (interval, t) = self.locate(y)?;
         let row = &self.coefficients[interval];

@@ -393,6 +393,45 @@ pub struct VehicleModel {
     uniform_track: Option<(TrackPoint, (f64, f64))>,
     /// The rails' irregularity, `None` on the design track.
     irregularity: Option<TrackIrregularity>,
+    /// The instructions the right-hand side runs with on this processor.
+    instruction_set: InstructionSet,
+}
+
+/// The instructions the right-hand side is compiled for, chosen when the model is built from
+/// what the processor offers (run-time detection, so that the portable build still runs on any
+/// x86-64 processor). Both give the same results bit for bit: they execute the same IEEE
+/// operations in the same order (the compiler never fuses `a·b + c` on its own, and
+/// `f64::mul_add` is exactly rounded either way); AVX2 and FMA only encode them more compactly
+/// (three operands, wider registers) and turn `mul_add` into one instruction instead of a
+/// library call.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum InstructionSet {
+    /// The target's baseline (SSE2 on x86-64).
+    Baseline,
+    /// x86-64 with AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    Avx2Fma,
+}
+
+impl InstructionSet {
+    /// Its name in reports (`railhunt bench`).
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Self::Baseline => "baseline",
+            #[cfg(target_arch = "x86_64")]
+            Self::Avx2Fma => "avx2+fma",
+        }
+    }
+
+    /// The best set this processor runs.
+    fn detect() -> Self {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            return Self::Avx2Fma;
+        }
+        Self::Baseline
+    }
 }
 
 /// Where and when the right-hand side is evaluated: the time, the state, the inputs and the
@@ -478,6 +517,7 @@ impl VehicleModel {
         Ok(Self {
             uniform_track,
             irregularity: None,
+            instruction_set: InstructionSet::detect(),
             parameters,
             suspension,
             contact,
@@ -597,8 +637,63 @@ impl VehicleModel {
     }
 
     /// The right-hand side: writes `ẋ = f(t, x, u)` into `derivatives`. A pure function of its
-    /// arguments (bit for bit reproducible); allocates nothing.
+    /// arguments (bit for bit reproducible, and the same on every processor whichever
+    /// instructions it runs with: see `InstructionSet`); allocates nothing.
     pub fn derivatives(
+        &self,
+        time: f64,
+        state: &State,
+        inputs: &Inputs,
+        derivatives: &mut State,
+    ) -> Result<(), ModelFailure> {
+        self.derivatives_with(self.instruction_set, time, state, inputs, derivatives)
+    }
+
+    /// The instructions [`VehicleModel::derivatives`] runs with on this processor.
+    pub(crate) fn instruction_set(&self) -> InstructionSet {
+        self.instruction_set
+    }
+
+    /// [`VehicleModel::derivatives`] with the instructions `instruction_set`.
+    #[inline(always)]
+    pub(crate) fn derivatives_with(
+        &self,
+        instruction_set: InstructionSet,
+        time: f64,
+        state: &State,
+        inputs: &Inputs,
+        derivatives: &mut State,
+    ) -> Result<(), ModelFailure> {
+        match instruction_set {
+            InstructionSet::Baseline => self.derivatives_inline(time, state, inputs, derivatives),
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Avx2Fma` is only chosen where the processor has both (`detect`).
+            InstructionSet::Avx2Fma => unsafe {
+                self.derivatives_avx2_fma(time, state, inputs, derivatives)
+            },
+        }
+    }
+
+    /// [`VehicleModel::derivatives`] compiled with AVX2 and FMA.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    unsafe fn derivatives_avx2_fma(
+        &self,
+        time: f64,
+        state: &State,
+        inputs: &Inputs,
+        derivatives: &mut State,
+    ) -> Result<(), ModelFailure> {
+        self.derivatives_inline(time, state, inputs, derivatives)
+    }
+
+    /// The body of [`VehicleModel::derivatives`], inlined (with what it calls) into each
+    /// instruction set's entry point, so that all of it is compiled for that set.
+    #[inline(always)]
+    fn derivatives_inline(
         &self,
         time: f64,
         state: &State,
@@ -691,6 +786,7 @@ impl VehicleModel {
         Ok(diagnostics)
     }
 
+    #[inline(always)]
     fn check_inputs(time: f64, state: &State, inputs: &Inputs) -> Result<(), ModelFailure> {
         let invalid = |name, value, allowed| ModelFailure::InvalidInput {
             time,
@@ -821,6 +917,7 @@ impl VehicleModel {
     /// forces and the accelerations of the frames and the car body they give
     /// ([`VehicleModel::body_accelerations`], Eqs. (A3)–(A9)), and the wheelsets with their
     /// contact forces ([`VehicleModel::solve_wheelsets`], Eqs. (A1), (A2)).
+    #[inline(always)]
     fn evaluate(
         &self,
         time: f64,

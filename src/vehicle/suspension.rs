@@ -127,6 +127,7 @@ pub type CurveOffsets = [PairOffsets; PAIR_COUNT];
 ///
 /// The versine is integrated by Simpson's rule over the heading, exact for circles and for
 /// clothoids (heading quadratic in s); the yaw is the exact heading difference.
+#[inline(always)]
 pub fn curve_offsets(
     track: &Track,
     s: f64,

@@ -360,6 +360,7 @@ impl NormalForceIteration {
 
 impl Prepared {
     /// Sets up the contact geometry, the creepages and the linear system of `motion`.
+    #[inline(always)]
     fn prepare(
         &mut self,
         properties: &WheelsetProperties,
@@ -497,6 +498,7 @@ impl Prepared {
     /// accurate to `max(tolerance, roundoff)` (first order), where `roundoff` is
     /// [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through the
     /// inverse Jacobian.
+    #[inline(always)]
     fn iterate(
         &self,
         properties: &WheelsetProperties,
@@ -579,6 +581,7 @@ impl Prepared {
 
     /// The solution of `motion` from the converged iteration into `solution`: lifted wheels,
     /// contact forces and the yaw acceleration.
+    #[inline(always)]
     fn finish(
         &self,
         properties: &WheelsetProperties,
@@ -655,6 +658,7 @@ const LOCKSTEP: usize = 4;
 /// Solves the wheelsets `motions` (see the module docs) into `solutions` (the first
 /// `motions.len()` entries). Each wheelset is solved on its own, exactly as if alone; on
 /// failure returns the index of the first wheelset that failed and why.
+#[inline(always)]
 pub(crate) fn solve_all(
     properties: &WheelsetProperties,
     motions: &[WheelsetMotion<'_>],
