@@ -300,7 +300,8 @@ impl Configuration {
 mod tests {
     use super::*;
     use crate::random::SplitMix64;
-    use crate::vehicle::model::{Inputs, InstructionSet};
+    use crate::vehicle::instruction_set::InstructionSet;
+    use crate::vehicle::model::Inputs;
     use crate::vehicle::state::index;
     use crate::vehicle::state::STATE_COUNT;
 

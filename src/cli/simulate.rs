@@ -247,14 +247,14 @@ impl PlotHistory {
 
     /// Offers sample number `index` (from 0).
     fn offer(&mut self, index: u64, time: f64, state: &State, diagnostics: &Diagnostics) {
-        if index % self.stride != 0 {
+        if !index.is_multiple_of(self.stride) {
             return;
         }
         if self.samples.len() == MAX_PLOT_SAMPLES {
             let kept: Vec<PlotSample> = self.samples.iter().step_by(2).copied().collect();
             self.samples = kept;
             self.stride *= 2;
-            if index % self.stride != 0 {
+            if !index.is_multiple_of(self.stride) {
                 return;
             }
         }

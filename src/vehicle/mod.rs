@@ -1,5 +1,8 @@
 //! The vehicle: parameters, state layout, equations of motion (Appendix A).
 
+pub mod instruction_set;
+#[cfg(target_arch = "x86_64")]
+pub(crate) mod lanes;
 pub mod model;
 pub mod parameters;
 pub mod rails;

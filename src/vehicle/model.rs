@@ -25,6 +25,7 @@
 
 use std::fmt;
 
+use super::instruction_set::InstructionSet;
 use super::parameters::{ParameterError, VehicleParameters};
 use super::rails::{self, ContactOnRails};
 use super::state::{index, State, STATE_COUNT, STATE_TABLE};
@@ -397,46 +398,11 @@ pub struct VehicleModel {
     instruction_set: InstructionSet,
 }
 
-/// The instructions the right-hand side is compiled for, chosen when the model is built from
-/// what the processor offers (run-time detection, so that the portable build still runs on any
-/// x86-64 processor). Both give the same results bit for bit: they execute the same IEEE
-/// operations in the same order (the compiler never fuses `a·b + c` on its own, and
-/// `f64::mul_add` is exactly rounded either way); AVX2 and FMA only encode them more compactly
-/// (three operands, wider registers) and turn `mul_add` into one instruction instead of a
-/// library call.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum InstructionSet {
-    /// The target's baseline (SSE2 on x86-64).
-    Baseline,
-    /// x86-64 with AVX2 and FMA.
-    #[cfg(target_arch = "x86_64")]
-    Avx2Fma,
-}
-
-impl InstructionSet {
-    /// Its name in reports (`railhunt bench`).
-    pub(crate) fn name(self) -> &'static str {
-        match self {
-            Self::Baseline => "baseline",
-            #[cfg(target_arch = "x86_64")]
-            Self::Avx2Fma => "avx2+fma",
-        }
-    }
-
-    /// The best set this processor runs.
-    fn detect() -> Self {
-        #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-        {
-            return Self::Avx2Fma;
-        }
-        Self::Baseline
-    }
-}
-
 /// Where and when the right-hand side is evaluated: the time, the state, the inputs and the
 /// track under each body there, shared by the stages of [`VehicleModel::evaluate`].
 struct EvaluationPoint<'a> {
+    /// The instructions the evaluation runs with.
+    instruction_set: InstructionSet,
     time: f64,
     state: &'a State,
     inputs: &'a Inputs,
@@ -665,7 +631,9 @@ impl VehicleModel {
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
         match instruction_set {
-            InstructionSet::Baseline => self.derivatives_inline(time, state, inputs, derivatives),
+            InstructionSet::Baseline => {
+                self.derivatives_inline(InstructionSet::Baseline, time, state, inputs, derivatives)
+            }
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `Avx2Fma` is only chosen where the processor has both (`detect`).
             InstructionSet::Avx2Fma => unsafe {
@@ -687,7 +655,7 @@ impl VehicleModel {
         inputs: &Inputs,
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
-        self.derivatives_inline(time, state, inputs, derivatives)
+        self.derivatives_inline(InstructionSet::Avx2Fma, time, state, inputs, derivatives)
     }
 
     /// The body of [`VehicleModel::derivatives`], inlined (with what it calls) into each
@@ -695,6 +663,7 @@ impl VehicleModel {
     #[inline(always)]
     fn derivatives_inline(
         &self,
+        instruction_set: InstructionSet,
         time: f64,
         state: &State,
         inputs: &Inputs,
@@ -703,6 +672,7 @@ impl VehicleModel {
         let mut lookups = [ContactOnRails::default(); 4];
         let mut wheelsets = [WheelsetSolution::default(); 4];
         self.evaluate(
+            instruction_set,
             time,
             state,
             inputs,
@@ -725,6 +695,7 @@ impl VehicleModel {
         let mut lookups = [ContactOnRails::default(); 4];
         let mut wheelsets = [WheelsetSolution::default(); 4];
         let aero = self.evaluate(
+            self.instruction_set,
             time,
             state,
             inputs,
@@ -866,7 +837,7 @@ impl VehicleModel {
                 let frames = [s + secondary_half_length, s - secondary_half_length];
                 let wheelset_yaw = |wheelset: usize| {
                     let frame = frames[wheelset / 2];
-                    let ahead = if wheelset % 2 == 0 {
+                    let ahead = if wheelset.is_multiple_of(2) {
                         primary_half_length
                     } else {
                         -primary_half_length
@@ -918,8 +889,12 @@ impl VehicleModel {
     /// ([`VehicleModel::body_accelerations`], Eqs. (A3)–(A9)), and the wheelsets with their
     /// contact forces ([`VehicleModel::solve_wheelsets`], Eqs. (A1), (A2)).
     #[inline(always)]
+    // The instruction set, the point and three outputs written in place (no copies of the
+    // contact records between the stages).
+    #[allow(clippy::too_many_arguments)]
     fn evaluate(
         &self,
+        instruction_set: InstructionSet,
         time: f64,
         state: &State,
         inputs: &Inputs,
@@ -937,6 +912,7 @@ impl VehicleModel {
         }
         let rails = rails_on_track.as_ref();
         let at = EvaluationPoint {
+            instruction_set,
             time,
             state,
             inputs,
@@ -1148,21 +1124,25 @@ impl VehicleModel {
         // Written out, not `from_fn`: the closure then stays inlined.
         let motions = [motion(0), motion(1), motion(2), motion(3)];
         let solved = invalid.map_or(4, |(i, _)| i);
-        wheelset::solve_all(&self.wheelset, &motions[..solved], &mut wheelsets[..solved]).map_err(
-            |(i, failure)| match failure {
-                WheelsetFailure::NotConverged { correction } => {
-                    ModelFailure::NormalForcesNotConverged {
-                        time,
-                        wheelset: i + 1,
-                        correction,
-                    }
-                }
-                WheelsetFailure::Singular => ModelFailure::SingularContact {
+        wheelset::solve_all(
+            &self.wheelset,
+            &motions[..solved],
+            &mut wheelsets[..solved],
+            at.instruction_set,
+        )
+        .map_err(|(i, failure)| match failure {
+            WheelsetFailure::NotConverged { correction } => {
+                ModelFailure::NormalForcesNotConverged {
                     time,
                     wheelset: i + 1,
-                },
+                    correction,
+                }
+            }
+            WheelsetFailure::Singular => ModelFailure::SingularContact {
+                time,
+                wheelset: i + 1,
             },
-        )?;
+        })?;
         if let Some((i, sample)) = invalid {
             return Err(ModelFailure::InvalidContact {
                 time,

@@ -22,6 +22,8 @@ use crate::contact::solver::ContactSolver;
 use crate::contact::table::{ContactLookup, ContactTable, OutOfTable, TableRange, WheelsLookup};
 use crate::profile::builtin::{s1002_wheel, uic60_rail_1in40};
 use crate::profile::ProfileError;
+#[cfg(target_arch = "x86_64")]
+use crate::vehicle::lanes::F64x4;
 
 /// Why the wheel–rail contact of the model could not be prepared.
 #[derive(Debug, Clone, PartialEq)]
@@ -239,6 +241,117 @@ impl CreepAtCreepages {
             forces,
             epsilon_slope * u_slope * lateral + epsilon * lateral_slope,
         )
+    }
+}
+
+/// Four creep laws at their creepages ([`CreepAtCreepages`]), field by field: one wheel of each
+/// of the four wheelsets whose normal-force iterations run in the lanes of one register
+/// ([`CreepLanes::forces_at_cube_roots`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct CreepLanes {
+    longitudinal: [f64; 4],
+    lateral_tangential: [f64; 4],
+    lateral_spin: [f64; 4],
+    spin_lateral: [f64; 4],
+    spin_spin: [f64; 4],
+}
+
+/// The saturated creep forces and `dF_y/dN` of [`CreepLanes::forces_at_cube_roots`], by lane.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct CreepLaneForces {
+    /// F_x, N.
+    pub longitudinal: F64x4,
+    /// F_y, N.
+    pub lateral: F64x4,
+    /// M_z, N·m.
+    pub spin_moment: F64x4,
+    /// dF_y/dN.
+    pub lateral_slope: F64x4,
+}
+
+impl CreepLanes {
+    /// The laws `laws`, one per lane.
+    pub(crate) fn new(laws: [&CreepAtCreepages; 4]) -> Self {
+        Self {
+            longitudinal: laws.map(|law| law.longitudinal),
+            lateral_tangential: laws.map(|law| law.lateral_tangential),
+            lateral_spin: laws.map(|law| law.lateral_spin),
+            spin_lateral: laws.map(|law| law.spin_lateral),
+            spin_spin: laws.map(|law| law.spin_spin),
+        }
+    }
+
+    /// [`CreepAtCreepages::forces_at_cube_root`] of each lane at its entry of `cube_roots`,
+    /// bit for bit: the same operations in the same order, with both sides of each branch
+    /// evaluated and the side the scalar code takes selected (its early returns for no load
+    /// and no friction limit give zero, as there).
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn forces_at_cube_roots(&self, cube_roots: F64x4, friction: f64) -> CreepLaneForces {
+        let (zero, one) = (F64x4::splat(0.0), F64x4::splat(1.0));
+        let friction = F64x4::splat(friction);
+        let cube_root = cube_roots.min_with(MAX_NORMAL_LOAD_CUBE_ROOT);
+        let two_thirds = cube_root.mul(cube_root);
+        let load = two_thirds.mul(cube_root);
+        // Linear forces, Eq. (5).
+        let longitudinal = F64x4::new(self.longitudinal).mul(two_thirds);
+        let lateral_tangential = F64x4::new(self.lateral_tangential).mul(two_thirds);
+        let lateral_spin = F64x4::new(self.lateral_spin);
+        let lateral = lateral_tangential.add(lateral_spin.mul(load));
+        let spin_moment = F64x4::new(self.spin_lateral)
+            .add(F64x4::new(self.spin_spin).mul(cube_root))
+            .mul(load);
+        // Resultant and saturation, Eqs. (6)–(8).
+        let resultant = longitudinal
+            .mul(longitudinal)
+            .add(lateral.mul(lateral))
+            .sqrt();
+        let limit = friction.mul(load);
+        let loaded = cube_root.greater(zero).and(limit.greater(zero));
+        let inverse_limit = one.div(limit);
+        let u = resultant.mul(inverse_limit);
+        let small = u.at_most(F64x4::splat(3.0));
+        let epsilon = small.select(
+            one.add(u.mul(u.mul(F64x4::splat(1.0 / 27.0)).sub(F64x4::splat(1.0 / 3.0)))),
+            one.div(u),
+        );
+        let epsilon_slope = small.select(
+            F64x4::splat(2.0)
+                .mul(u)
+                .div(F64x4::splat(27.0))
+                .sub(F64x4::splat(1.0 / 3.0)),
+            F64x4::splat(-1.0).div(u.mul(u)),
+        );
+        // d/dN of F_y = ε(u)·F_y,lin.
+        let inverse_load = inverse_limit.mul(friction);
+        let two_thirds_constant = F64x4::splat(2.0 / 3.0);
+        let longitudinal_slope = two_thirds_constant.mul(longitudinal).mul(inverse_load);
+        let lateral_slope = two_thirds_constant
+            .mul(lateral_tangential)
+            .mul(inverse_load)
+            .add(lateral_spin);
+        let resultant_slope = longitudinal
+            .mul(longitudinal_slope)
+            .add(lateral.mul(lateral_slope))
+            .div(resultant);
+        let u_slope = resultant_slope
+            .sub(resultant.mul(inverse_load))
+            .mul(inverse_limit);
+        let slope = resultant.equal(zero).select(
+            epsilon.mul(lateral_slope),
+            epsilon_slope
+                .mul(u_slope)
+                .mul(lateral)
+                .add(epsilon.mul(lateral_slope)),
+        );
+        CreepLaneForces {
+            longitudinal: loaded.select(epsilon.mul(longitudinal), zero),
+            lateral: loaded.select(epsilon.mul(lateral), zero),
+            spin_moment: loaded.select(epsilon.mul(spin_moment), zero),
+            lateral_slope: loaded.select(slope, zero),
+        }
     }
 }
 
@@ -644,5 +757,72 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn check_lanes_against_scalar() {
+        let mut random = crate::random::SplitMix64::new(11);
+        let mut uniform = |half_width: f64| half_width * (2.0 * random.next_f64() - 1.0);
+        // Loads from none (and negative) through the saturated range to the clamp, with
+        // creepages from zero (no resultant) to beyond their clamp.
+        let cube_roots = [-5.0, 0.0, 1.0, 12.0, 28.0, 38.0, 45.0, 2.0e3, f64::NAN];
+        let bits = |forces: CreepForces, slope: f64| {
+            [
+                forces.longitudinal,
+                forces.lateral,
+                forces.spin_moment,
+                slope,
+            ]
+            .map(f64::to_bits)
+        };
+        for case in 0..2000 {
+            let scale = [0.0, 1e-5, 1e-3, 5e-2, 2.0][case % 5];
+            let laws = [0, 1, 2, 3].map(|_| {
+                LAW.at(&Creepages {
+                    longitudinal: uniform(scale),
+                    lateral: uniform(scale),
+                    spin: uniform(10.0 * scale),
+                })
+            });
+            let roots = [0, 1, 2, 3].map(|l| cube_roots[(case + 3 * l) % cube_roots.len()]);
+            let friction = [0.3, 0.0, 0.45][case % 3];
+            let lanes =
+                CreepLanes::new(laws.each_ref()).forces_at_cube_roots(F64x4::new(roots), friction);
+            let [longitudinal, lateral, spin_moment, slope] = [
+                lanes.longitudinal,
+                lanes.lateral,
+                lanes.spin_moment,
+                lanes.lateral_slope,
+            ]
+            .map(|v| v.to_array());
+            for l in 0..4 {
+                let (forces, scalar_slope) = laws[l].forces_at_cube_root(roots[l], friction);
+                let lane = CreepForces {
+                    longitudinal: longitudinal[l],
+                    lateral: lateral[l],
+                    spin_moment: spin_moment[l],
+                };
+                assert_eq!(
+                    bits(lane, slope[l]),
+                    bits(forces, scalar_slope),
+                    "case {case}, lane {l}: {lane:?} vs {forces:?}"
+                );
+            }
+        }
+    }
+
+    /// The creep law of four wheels in the lanes of one register is the scalar law bit for bit:
+    /// without load, saturated and not, without creepage, without friction and at a NaN load.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_creep_law_in_lanes_is_the_scalar_law_bit_for_bit() {
+        if !(std::arch::is_x86_feature_detected!("avx2")
+            && std::arch::is_x86_feature_detected!("fma"))
+        {
+            return;
+        }
+        // SAFETY: the processor has AVX2 and FMA (checked above).
+        unsafe { check_lanes_against_scalar() }
     }
 }

@@ -24,6 +24,11 @@
 //! The contact point lies at `(0, σ·a, −r)` in wheelset axes, a the lateral distance from the
 //! wheelset centre and r the rolling radius.
 
+use super::instruction_set::InstructionSet;
+#[cfg(target_arch = "x86_64")]
+use super::lanes::F64x4;
+#[cfg(target_arch = "x86_64")]
+use super::wheel_rail::CreepLanes;
 use super::wheel_rail::{CreepAtCreepages, CreepLaw};
 use crate::contact::creep::{CreepForces, Creepages};
 use crate::contact::table::ContactLookup;
@@ -356,6 +361,75 @@ impl NormalForceIteration {
             last_correction: f64::INFINITY,
         }
     }
+
+    /// Takes the Newton iteration number `iteration` (from 1) whose arithmetic is `step`: on
+    /// convergence writes the result to `converged`, otherwise moves to the next iterate.
+    /// Converged (see [`has_converged`]) when the correction is below the absolute tolerance,
+    /// when the first-order error estimate is below it in the range of quadratic convergence,
+    /// or when the correction stagnates at the round-off of the residual; the accepted normal
+    /// forces are then accurate to `max(tolerance, roundoff)` (first order), where `roundoff`
+    /// is [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through
+    /// the inverse Jacobian.
+    #[inline(always)]
+    fn advance(
+        &mut self,
+        properties: &WheelsetProperties,
+        step: &NewtonStep,
+        iteration: usize,
+        converged: &mut Converged,
+    ) -> Status {
+        let correction = step.correction;
+        let size = correction[0].abs().max(correction[1].abs());
+        let roundoff = match step.inverse {
+            Some(inverse) => {
+                step.roundoff_through_inverse[0].max(step.roundoff_through_inverse[1])
+                    * inverse.abs()
+            }
+            None => step.roundoff_rows[0].max(step.roundoff_rows[1]),
+        };
+        let error = step.error_rows[0].abs().max(step.error_rows[1].abs());
+        let normal = step.normal;
+        if has_converged(size, self.last_correction, properties.tolerance, roundoff)
+            || (error < properties.tolerance && size < ASYMPTOTIC_STEP * normal[0].min(normal[1]))
+        {
+            *converged = Converged {
+                iterations: iteration,
+                forces: step.forces,
+                unknowns: step.target,
+            };
+            return Status::Converged;
+        }
+        if !size.is_finite() {
+            return Status::Failed(WheelsetFailure::NotConverged { correction: size });
+        }
+        self.last_correction = size;
+        for k in 0..2 {
+            self.cube_roots[k] = next_cube_root(self.cube_roots[k], normal[k], correction[k]);
+        }
+        Status::Pending
+    }
+}
+
+/// The arithmetic of one Newton iteration of a wheelset's normal forces
+/// ([`Prepared::newton_step`]), before the decisions of [`NormalForceIteration::advance`].
+#[derive(Debug, Clone, Copy, Default)]
+struct NewtonStep {
+    /// Creep forces of the left and right wheel at the iterate.
+    forces: [CreepForces; 2],
+    /// (ÿ, N_L, N_R) of the linear system for these creep forces.
+    target: [f64; 3],
+    /// The iterate's normal forces N = c³.
+    normal: [f64; 2],
+    /// Newton's correction of the normal forces.
+    correction: [f64; 2],
+    /// 1/det of the residual's Jacobian, `None` where the determinant is not a normal number.
+    inverse: Option<f64>,
+    /// Round-off bound of each residual row.
+    roundoff_rows: [f64; 2],
+    /// The round-off bounds through the adjugate of the Jacobian (the inverse times det).
+    roundoff_through_inverse: [f64; 2],
+    /// (I − J)·correction, the first-order error of the accepted forces, by row.
+    error_rows: [f64; 2],
 }
 
 impl Prepared {
@@ -490,24 +564,12 @@ impl Prepared {
         self.creep[k].forces_at_cube_root(cube_root, properties.friction)
     }
 
-    /// One Newton iteration (number `iteration`, from 1) on the normal forces; on
-    /// convergence the result is written to `converged`. Converged (see [`has_converged`])
-    /// when the correction is below the absolute tolerance, when the first-order error
-    /// estimate is below it in the range of quadratic convergence, or when the correction
-    /// stagnates at the round-off of the residual; the accepted normal forces are then
-    /// accurate to `max(tolerance, roundoff)` (first order), where `roundoff` is
-    /// [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through the
-    /// inverse Jacobian.
+    /// The arithmetic of one Newton iteration on the normal forces at the iterate
+    /// `cube_roots` (N^{1/3} of the left and right wheel); [`NormalForceIteration::advance`]
+    /// decides what follows from it.
     #[inline(always)]
-    fn iterate(
-        &self,
-        properties: &WheelsetProperties,
-        state: &mut NormalForceIteration,
-        iteration: usize,
-        converged: &mut Converged,
-    ) -> Status {
+    fn newton_step(&self, properties: &WheelsetProperties, cube_roots: [f64; 2]) -> NewtonStep {
         let full = &self.full;
-        let cube_roots = state.cube_roots;
         let (left_forces, left_slope) = self.creep(properties, 0, cube_roots[0]);
         let (right_forces, right_slope) = self.creep(properties, 1, cube_roots[1]);
         let target = full.at([left_forces.lateral, right_forces.lateral]);
@@ -527,7 +589,6 @@ impl Prepared {
             ],
             None => [-residual[0], -residual[1]],
         };
-        let size = correction[0].abs().max(correction[1].abs());
         // The part of the correction that rounding of the residual can produce: the round-off
         // of each residual row (a few ulp of the magnitudes of its terms, which in flange
         // contact are much larger than N), through the inverse Jacobian.
@@ -539,44 +600,27 @@ impl Prepared {
                     + (full.left[row] * left_forces.lateral).abs()
                     + (full.right[row] * right_forces.lateral).abs())
         };
-        let (roundoff_0, roundoff_1) = (roundoff_of_row(1), roundoff_of_row(2));
-        let roundoff = match inverse {
-            Some(inverse) => {
-                (j11.abs() * roundoff_0 + j01.abs() * roundoff_1)
-                    .max(j00.abs() * roundoff_1 + j10.abs() * roundoff_0)
-                    * inverse.abs()
-            }
-            None => roundoff_0.max(roundoff_1),
-        };
+        let roundoff_rows = [roundoff_of_row(1), roundoff_of_row(2)];
         // The accepted normal forces are `target`, the solution of the linear system for the
         // creep forces at the current iterate; their error is (I − J)·(iterate − solution) ≈
         // (I − J)·(−correction) to first order.
-        let error = (full.left[1] * left_slope * correction[0]
-            + full.right[1] * right_slope * correction[1])
-            .abs()
-            .max(
-                (full.left[2] * left_slope * correction[0]
-                    + full.right[2] * right_slope * correction[1])
-                    .abs(),
-            );
-        if has_converged(size, state.last_correction, properties.tolerance, roundoff)
-            || (error < properties.tolerance && size < ASYMPTOTIC_STEP * normal[0].min(normal[1]))
-        {
-            *converged = Converged {
-                iterations: iteration,
-                forces: [left_forces, right_forces],
-                unknowns: target,
-            };
-            return Status::Converged;
+        let error_rows = [1, 2].map(|row| {
+            full.left[row] * left_slope * correction[0]
+                + full.right[row] * right_slope * correction[1]
+        });
+        NewtonStep {
+            forces: [left_forces, right_forces],
+            target,
+            normal,
+            correction,
+            inverse,
+            roundoff_rows,
+            roundoff_through_inverse: [
+                j11.abs() * roundoff_rows[0] + j01.abs() * roundoff_rows[1],
+                j00.abs() * roundoff_rows[1] + j10.abs() * roundoff_rows[0],
+            ],
+            error_rows,
         }
-        if !size.is_finite() {
-            return Status::Failed(WheelsetFailure::NotConverged { correction: size });
-        }
-        state.last_correction = size;
-        for k in 0..2 {
-            state.cube_roots[k] = next_cube_root(cube_roots[k], normal[k], correction[k]);
-        }
-        Status::Pending
     }
 
     /// The solution of `motion` from the converged iteration into `solution`: lifted wheels,
@@ -652,17 +696,265 @@ impl Prepared {
 }
 
 /// Wheelsets solved together: their normal-force iterations advance in lockstep, so that the
-/// processor overlaps the independent chains of square roots and divisions.
+/// processor overlaps their independent chains of square roots and divisions, or, with AVX2,
+/// runs them in the four lanes of one register.
 const LOCKSTEP: usize = 4;
 
+/// The iteration state of a group of wheelsets solved together.
+struct Lockstep {
+    states: [NormalForceIteration; LOCKSTEP],
+    converged: [Converged; LOCKSTEP],
+    status: [Status; LOCKSTEP],
+}
+
+impl Lockstep {
+    /// Takes the Newton iteration number `iteration` of every pending wheelset, whose
+    /// arithmetic is its entry of `steps`; whether any wheelset is still pending.
+    #[inline(always)]
+    fn advance_pending(
+        &mut self,
+        properties: &WheelsetProperties,
+        iteration: usize,
+        steps: &[NewtonStep; LOCKSTEP],
+    ) -> bool {
+        let mut pending = false;
+        let lanes = self
+            .states
+            .iter_mut()
+            .zip(&mut self.converged)
+            .zip(&mut self.status);
+        for (step, ((state, converged), status)) in steps.iter().zip(lanes) {
+            if *status == Status::Pending {
+                *status = state.advance(properties, step, iteration, converged);
+                pending |= *status == Status::Pending;
+            }
+        }
+        pending
+    }
+
+    /// Newton's iterations of the pending wheelsets of `wheelsets`, one wheelset after the
+    /// other, until none is pending or the iterations run out.
+    #[inline(always)]
+    fn iterate_each(&mut self, properties: &WheelsetProperties, wheelsets: &[Prepared; LOCKSTEP]) {
+        let mut steps = [NewtonStep::default(); LOCKSTEP];
+        for iteration in 1..=MAX_NORMAL_FORCE_ITERATIONS {
+            let lanes = steps.iter_mut().zip(wheelsets).zip(&self.states);
+            for (((step, wheelset), state), status) in lanes.zip(&self.status) {
+                if *status == Status::Pending {
+                    *step = wheelset.newton_step(properties, state.cube_roots);
+                }
+            }
+            if !self.advance_pending(properties, iteration, &steps) {
+                break;
+            }
+        }
+    }
+
+    /// [`Lockstep::iterate_each`] with the arithmetic of the four wheelsets' iterations in the
+    /// lanes of one register ([`newton_steps_in_lanes`]); each wheelset's iterates are those of
+    /// `iterate_each` bit for bit, and each stops where it converges there.
+    #[cfg(target_arch = "x86_64")]
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn iterate_in_lanes(
+        &mut self,
+        properties: &WheelsetProperties,
+        wheelsets: &[Prepared; LOCKSTEP],
+    ) {
+        let system = LaneSystem::new(wheelsets);
+        let mut steps = [NewtonStep::default(); LOCKSTEP];
+        for iteration in 1..=MAX_NORMAL_FORCE_ITERATIONS {
+            let states = &self.states;
+            let cube_roots = [0, 1].map(|k| {
+                [
+                    states[0].cube_roots[k],
+                    states[1].cube_roots[k],
+                    states[2].cube_roots[k],
+                    states[3].cube_roots[k],
+                ]
+            });
+            newton_steps_in_lanes(&system, properties.friction, cube_roots, &mut steps);
+            if !self.advance_pending(properties, iteration, &steps) {
+                break;
+            }
+        }
+    }
+}
+
+/// What the normal-force iteration reads of [`LOCKSTEP`] prepared wheelsets, by lane: the
+/// creep laws of the left and right wheels and the affine solution (rows ÿ, N_L, N_R).
+#[cfg(target_arch = "x86_64")]
+struct LaneSystem {
+    creep: [CreepLanes; 2],
+    base: [[f64; LOCKSTEP]; 3],
+    left: [[f64; LOCKSTEP]; 3],
+    right: [[f64; LOCKSTEP]; 3],
+}
+
+#[cfg(target_arch = "x86_64")]
+impl LaneSystem {
+    #[inline(always)]
+    fn new(wheelsets: &[Prepared; LOCKSTEP]) -> Self {
+        let rows = |part: fn(&AffineSolution) -> &[f64; 3]| {
+            [0, 1, 2].map(|row| {
+                wheelsets
+                    .each_ref()
+                    .map(|wheelset| part(&wheelset.full)[row])
+            })
+        };
+        Self {
+            creep: [0, 1].map(|side| {
+                CreepLanes::new(wheelsets.each_ref().map(|wheelset| &wheelset.creep[side]))
+            }),
+            base: rows(|full| &full.base),
+            left: rows(|full| &full.left),
+            right: rows(|full| &full.right),
+        }
+    }
+}
+
+/// [`Prepared::newton_step`] of the four wheelsets of `system` at their iterates `cube_roots`
+/// (left wheels, right wheels; one wheelset per lane), computed in the lanes of one register:
+/// the same operations in the same order as the scalar step, each branch as a selection.
+/// Written to `steps`.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn newton_steps_in_lanes(
+    system: &LaneSystem,
+    friction: f64,
+    cube_roots: [[f64; LOCKSTEP]; 2],
+    steps: &mut [NewtonStep; LOCKSTEP],
+) {
+    let one = F64x4::splat(1.0);
+    let [base, left, right] = [system.base, system.left, system.right].map(|rows| {
+        [
+            F64x4::new(rows[0]),
+            F64x4::new(rows[1]),
+            F64x4::new(rows[2]),
+        ]
+    });
+    let cube_root = [F64x4::new(cube_roots[0]), F64x4::new(cube_roots[1])];
+    let left_creep = system.creep[0].forces_at_cube_roots(cube_root[0], friction);
+    let right_creep = system.creep[1].forces_at_cube_roots(cube_root[1], friction);
+    let (left_force, right_force) = (left_creep.lateral, right_creep.lateral);
+    let (left_slope, right_slope) = (left_creep.lateral_slope, right_creep.lateral_slope);
+    let target_row = |k: usize| {
+        base[k]
+            .add(left[k].mul(left_force))
+            .add(right[k].mul(right_force))
+    };
+    let target = [target_row(0), target_row(1), target_row(2)];
+    let normal = [
+        cube_root[0].mul(cube_root[0]).mul(cube_root[0]),
+        cube_root[1].mul(cube_root[1]).mul(cube_root[1]),
+    ];
+    let residual = [normal[0].sub(target[1]), normal[1].sub(target[2])];
+    let j00 = one.sub(left[1].mul(left_slope));
+    let j01 = right[1].neg().mul(right_slope);
+    let j10 = left[2].neg().mul(left_slope);
+    let j11 = one.sub(right[2].mul(right_slope));
+    let determinant = j00.mul(j11).sub(j01.mul(j10));
+    let invertible = determinant.is_normal();
+    let inverse = one.div(determinant);
+    let correction = [
+        invertible.select(
+            j11.mul(residual[0])
+                .sub(j01.mul(residual[1]))
+                .neg()
+                .mul(inverse),
+            residual[0].neg(),
+        ),
+        invertible.select(
+            j00.mul(residual[1])
+                .sub(j10.mul(residual[0]))
+                .neg()
+                .mul(inverse),
+            residual[1].neg(),
+        ),
+    ];
+    let roundoff_row = |row: usize| {
+        F64x4::splat(RESIDUAL_ROUNDOFF_ULPS * f64::EPSILON).mul(
+            normal[row - 1]
+                .abs()
+                .add(base[row].abs())
+                .add(left[row].mul(left_force).abs())
+                .add(right[row].mul(right_force).abs()),
+        )
+    };
+    let roundoff_rows = [roundoff_row(1), roundoff_row(2)];
+    let through_inverse = [
+        j11.abs()
+            .mul(roundoff_rows[0])
+            .add(j01.abs().mul(roundoff_rows[1])),
+        j00.abs()
+            .mul(roundoff_rows[1])
+            .add(j10.abs().mul(roundoff_rows[0])),
+    ];
+    let error_row = |row: usize| {
+        left[row]
+            .mul(left_slope)
+            .mul(correction[0])
+            .add(right[row].mul(right_slope).mul(correction[1]))
+    };
+    let error_rows = [error_row(1), error_row(2)];
+
+    let [target_0, target_1, target_2] = [target[0], target[1], target[2]].map(|v| v.to_array());
+    let [normal_0, normal_1, correction_0, correction_1] =
+        [normal[0], normal[1], correction[0], correction[1]].map(|v| v.to_array());
+    let [roundoff_0, roundoff_1, through_0, through_1] = [
+        roundoff_rows[0],
+        roundoff_rows[1],
+        through_inverse[0],
+        through_inverse[1],
+    ]
+    .map(|v| v.to_array());
+    let [error_0, error_1, determinant, inverse] =
+        [error_rows[0], error_rows[1], determinant, inverse].map(|v| v.to_array());
+    let [left_x, left_y, left_z, right_x, right_y, right_z] = [
+        left_creep.longitudinal,
+        left_creep.lateral,
+        left_creep.spin_moment,
+        right_creep.longitudinal,
+        right_creep.lateral,
+        right_creep.spin_moment,
+    ]
+    .map(|v| v.to_array());
+    for (l, step) in steps.iter_mut().enumerate() {
+        *step = NewtonStep {
+            forces: [
+                CreepForces {
+                    longitudinal: left_x[l],
+                    lateral: left_y[l],
+                    spin_moment: left_z[l],
+                },
+                CreepForces {
+                    longitudinal: right_x[l],
+                    lateral: right_y[l],
+                    spin_moment: right_z[l],
+                },
+            ],
+            target: [target_0[l], target_1[l], target_2[l]],
+            normal: [normal_0[l], normal_1[l]],
+            correction: [correction_0[l], correction_1[l]],
+            inverse: determinant[l].is_normal().then_some(inverse[l]),
+            roundoff_rows: [roundoff_0[l], roundoff_1[l]],
+            roundoff_through_inverse: [through_0[l], through_1[l]],
+            error_rows: [error_0[l], error_1[l]],
+        };
+    }
+}
+
 /// Solves the wheelsets `motions` (see the module docs) into `solutions` (the first
-/// `motions.len()` entries). Each wheelset is solved on its own, exactly as if alone; on
+/// `motions.len()` entries) with the instructions `instruction_set`. Each wheelset is solved
+/// on its own, exactly as if alone, bit for bit the same with either instruction set; on
 /// failure returns the index of the first wheelset that failed and why.
 #[inline(always)]
 pub(crate) fn solve_all(
     properties: &WheelsetProperties,
     motions: &[WheelsetMotion<'_>],
     solutions: &mut [WheelsetSolution],
+    instruction_set: InstructionSet,
 ) -> Result<(), (usize, WheelsetFailure)> {
     for (chunk, (motions, solutions)) in motions
         .chunks(LOCKSTEP)
@@ -670,32 +962,31 @@ pub(crate) fn solve_all(
         .enumerate()
     {
         let mut wheelsets = [Prepared::default(); LOCKSTEP];
-        let mut status = [Status::Pending; LOCKSTEP];
+        // Lanes beyond the chunk's wheelsets take no part.
+        let mut status = [Status::Converged; LOCKSTEP];
         for ((wheelset, status), motion) in wheelsets.iter_mut().zip(&mut status).zip(motions) {
-            if let Err(failure) = wheelset.prepare(properties, motion) {
-                *status = Status::Failed(failure);
-            }
+            *status = match wheelset.prepare(properties, motion) {
+                Ok(()) => Status::Pending,
+                Err(failure) => Status::Failed(failure),
+            };
         }
-        let count = motions.len();
-        let mut states = [NormalForceIteration::start(properties); LOCKSTEP];
-        let mut converged = [Converged::default(); LOCKSTEP];
-        for iteration in 1..=MAX_NORMAL_FORCE_ITERATIONS {
-            let mut pending = false;
-            for k in 0..count {
-                if status[k] == Status::Pending {
-                    status[k] = wheelsets[k].iterate(
-                        properties,
-                        &mut states[k],
-                        iteration,
-                        &mut converged[k],
-                    );
-                    pending |= status[k] == Status::Pending;
-                }
-            }
-            if !pending {
-                break;
-            }
+        let mut lockstep = Lockstep {
+            states: [NormalForceIteration::start(properties); LOCKSTEP],
+            converged: [Converged::default(); LOCKSTEP],
+            status,
+        };
+        match instruction_set {
+            InstructionSet::Baseline => lockstep.iterate_each(properties, &wheelsets),
+            // SAFETY: `Avx2Fma` is only chosen where the processor has both
+            // (`InstructionSet::detect`).
+            #[cfg(target_arch = "x86_64")]
+            InstructionSet::Avx2Fma => unsafe { lockstep.iterate_in_lanes(properties, &wheelsets) },
         }
+        let Lockstep {
+            states,
+            converged,
+            status,
+        } = &lockstep;
         for (k, (motion, solution)) in motions.iter().zip(solutions).enumerate() {
             let failure = match status[k] {
                 Status::Converged => wheelsets[k]
