@@ -520,6 +520,7 @@ impl Track {
 
     /// Heading θ(s) = ∫₀ˢ κ ds (rad): the angle through which the track tangent has turned to
     /// the right since s = 0. On a circle of radius R it is s/R.
+    #[inline(always)]
     pub fn heading(&self, s: f64) -> f64 {
         match self {
             Self::Straight => 0.0,

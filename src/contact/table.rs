@@ -379,7 +379,7 @@ impl ContactTable {
     /// (m) from the centre, of the functions of the equations of motion: for a wheelset whose
     /// wheels meet their rails at different relative positions. Outside the table an error for
     /// the first wheel outside it.
-    #[inline]
+    #[inline(always)]
     pub fn lookup_wheels(
         &self,
         displacements: [f64; 2],
@@ -764,7 +764,7 @@ impl Functions {
     /// Each wheel at its own displacement with its axle end's height (see
     /// [`ContactTable::lookup_wheels`]). The end's polynomial is combined from the roll's and
     /// the axle height's on the interval, so that it is one evaluation, not two.
-    #[inline]
+    #[inline(always)]
     fn lookup_wheels(&self, displacements: [f64; 2], arm: f64) -> Result<WheelsLookup, OutOfTable> {
         let mut wheels = WheelsLookup::default();
         for (k, (base, sigma)) in [(LEFT, 1.0), (RIGHT, -1.0)].into_iter().enumerate() {

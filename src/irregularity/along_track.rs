@@ -119,7 +119,7 @@ impl TrackIrregularity {
 
     /// As [`TrackIrregularity::rails_at`] at a distance that the caller has checked with
     /// [`TrackIrregularity::covers`] (the right-hand side's path, which moves no `Option`).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn rails_within(&self, distance: f64, speed: f64, speed_rate: f64) -> RailMotion {
         if distance < self.irregularity.range().0 {
             return RailMotion::ZERO;

@@ -235,7 +235,7 @@ impl Irregularity {
     /// checked to lie in the range (outside it the end polynomials would extend), each as
     /// `[y_L, z_L, y_R, z_R]`: what the right-hand side evaluates at each wheelset, without
     /// moving the result through an `Option`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn rails_with_derivatives_within(&self, s: f64) -> [[f64; 4]; 3] {
         let interval = &self.rails[self.interval(s)];
         let t = s - interval.start;

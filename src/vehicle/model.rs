@@ -536,7 +536,7 @@ impl VehicleModel {
     /// The rails under the four wheelsets at the state's distance `distance`: the
     /// irregularity's plus the inputs', written into `rails` (in place: the right-hand side
     /// moves no more than it must).
-    #[inline]
+    #[inline(always)]
     fn rails_at(
         &self,
         time: f64,
@@ -827,7 +827,7 @@ impl VehicleModel {
     /// [`Track::vehicle_points`]), with the sine and cosine of the cant at each body. On a
     /// straight or circular track every body sees the same point, computed once in
     /// [`VehicleModel::new`]; only the relative tangent yaw angles depend on `s`.
-    #[inline]
+    #[inline(always)]
     fn body_track(&self, s: f64, speed: f64, speed_rate: f64) -> BodyTrack {
         let secondary_half_length = self.parameters.secondary.half_bogie_distance;
         let primary_half_length = self.parameters.primary.half_wheelbase;

@@ -50,7 +50,7 @@ pub(crate) struct ContactOnRails {
 /// The contact of the wheelset at lateral displacement `y` moving at `y_rate` on the rails
 /// `rails` (see the module documentation), written into `on_rails`; outside the table an
 /// error for the wheel that left it (its relative position).
-#[inline]
+#[inline(always)]
 pub(crate) fn lookup_on_rails(
     contact: &WheelRailContact,
     y: f64,
@@ -110,6 +110,7 @@ pub(crate) fn lookup_on_rails(
 }
 
 /// The creep laws of the left and right wheel at their positions `relative` on their rails.
+#[inline(always)]
 pub(crate) fn creep_laws_on_rails(
     contact: &WheelRailContact,
     relative: [f64; 2],
