@@ -367,7 +367,10 @@ mod tests {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
-            assert_eq!(model.instruction_set(), InstructionSet::Avx2Fma);
+            assert!(matches!(
+                model.instruction_set(),
+                InstructionSet::Avx2Fma(_)
+            ));
         }
         let mut random = SplitMix64::new(18);
         let mut uniform = |half_width: f64| half_width * (2.0 * random.next_f64() - 1.0);

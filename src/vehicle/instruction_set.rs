@@ -13,10 +13,17 @@
 pub enum InstructionSet {
     /// The target's baseline (SSE2 on x86-64).
     Baseline,
-    /// x86-64 with AVX2 and FMA.
+    /// x86-64 with AVX2 and FMA, with the proof that the processor has them.
     #[cfg(target_arch = "x86_64")]
-    Avx2Fma,
+    Avx2Fma(Avx2FmaPresent),
 }
+
+/// Proof that the processor has AVX2 and FMA: only [`InstructionSet::detect`] makes one (the
+/// field is private), so code holding an [`InstructionSet::Avx2Fma`] may run the functions
+/// compiled for them.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Avx2FmaPresent(());
 
 impl InstructionSet {
     /// Its name in reports (`railhunt bench`).
@@ -24,7 +31,7 @@ impl InstructionSet {
         match self {
             Self::Baseline => "baseline",
             #[cfg(target_arch = "x86_64")]
-            Self::Avx2Fma => "avx2+fma",
+            Self::Avx2Fma(_) => "avx2+fma",
         }
     }
 
@@ -33,7 +40,7 @@ impl InstructionSet {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
-            return Self::Avx2Fma;
+            return Self::Avx2Fma(Avx2FmaPresent(()));
         }
         Self::Baseline
     }

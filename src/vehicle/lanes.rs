@@ -156,10 +156,7 @@ impl Mask {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn has_avx2_fma() -> bool {
-        std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
-    }
+    use crate::vehicle::instruction_set::InstructionSet;
 
     /// Values that meet every edge of the operations: signed zeros, subnormals, the limits of
     /// the normal range, infinities and NaN.
@@ -216,10 +213,9 @@ mod tests {
     /// Each lane operation is the scalar operation bit for bit, at every edge value.
     #[test]
     fn the_lane_operations_are_the_scalar_ones_bit_for_bit() {
-        if !has_avx2_fma() {
-            return;
+        if let InstructionSet::Avx2Fma(_) = InstructionSet::detect() {
+            // SAFETY: the processor has AVX2 and FMA (the proof above).
+            unsafe { check_against_scalar() }
         }
-        // SAFETY: the processor has AVX2 and FMA (checked above).
-        unsafe { check_against_scalar() }
     }
 }

@@ -25,6 +25,8 @@
 
 use std::fmt;
 
+#[cfg(target_arch = "x86_64")]
+use super::instruction_set::Avx2FmaPresent;
 use super::instruction_set::InstructionSet;
 use super::parameters::{ParameterError, VehicleParameters};
 use super::rails::{self, ContactOnRails};
@@ -635,9 +637,9 @@ impl VehicleModel {
                 self.derivatives_inline(InstructionSet::Baseline, time, state, inputs, derivatives)
             }
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Avx2Fma` is only chosen where the processor has both (`detect`).
-            InstructionSet::Avx2Fma => unsafe {
-                self.derivatives_avx2_fma(time, state, inputs, derivatives)
+            // SAFETY: the proof `present` exists only where the processor has both.
+            InstructionSet::Avx2Fma(present) => unsafe {
+                self.derivatives_avx2_fma(present, time, state, inputs, derivatives)
             },
         }
     }
@@ -650,12 +652,14 @@ impl VehicleModel {
     #[target_feature(enable = "avx2,fma")]
     unsafe fn derivatives_avx2_fma(
         &self,
+        present: Avx2FmaPresent,
         time: f64,
         state: &State,
         inputs: &Inputs,
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
-        self.derivatives_inline(InstructionSet::Avx2Fma, time, state, inputs, derivatives)
+        let instruction_set = InstructionSet::Avx2Fma(present);
+        self.derivatives_inline(instruction_set, time, state, inputs, derivatives)
     }
 
     /// The body of [`VehicleModel::derivatives`], inlined (with what it calls) into each

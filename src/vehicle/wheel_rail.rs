@@ -817,12 +817,10 @@ mod tests {
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn the_creep_law_in_lanes_is_the_scalar_law_bit_for_bit() {
-        if !(std::arch::is_x86_feature_detected!("avx2")
-            && std::arch::is_x86_feature_detected!("fma"))
-        {
-            return;
+        use crate::vehicle::instruction_set::InstructionSet;
+        if let InstructionSet::Avx2Fma(_) = InstructionSet::detect() {
+            // SAFETY: the processor has AVX2 and FMA (the proof above).
+            unsafe { check_lanes_against_scalar() }
         }
-        // SAFETY: the processor has AVX2 and FMA (checked above).
-        unsafe { check_lanes_against_scalar() }
     }
 }

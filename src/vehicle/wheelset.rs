@@ -977,10 +977,11 @@ pub(crate) fn solve_all(
         };
         match instruction_set {
             InstructionSet::Baseline => lockstep.iterate_each(properties, &wheelsets),
-            // SAFETY: `Avx2Fma` is only chosen where the processor has both
-            // (`InstructionSet::detect`).
+            // SAFETY: an `Avx2Fma` carries the proof that the processor has both.
             #[cfg(target_arch = "x86_64")]
-            InstructionSet::Avx2Fma => unsafe { lockstep.iterate_in_lanes(properties, &wheelsets) },
+            InstructionSet::Avx2Fma(_) => unsafe {
+                lockstep.iterate_in_lanes(properties, &wheelsets)
+            },
         }
         let Lockstep {
             states,
