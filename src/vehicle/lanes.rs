@@ -8,9 +8,11 @@
 //! code compiled for them, which `VehicleModel` enters only where the processor has both.
 
 use std::arch::x86_64::{
-    __m256d, _mm256_add_pd, _mm256_and_pd, _mm256_andnot_pd, _mm256_blendv_pd, _mm256_cmp_pd,
-    _mm256_div_pd, _mm256_min_pd, _mm256_mul_pd, _mm256_set1_pd, _mm256_setr_pd, _mm256_sqrt_pd,
+    __m256d, _mm256_add_pd, _mm256_and_pd, _mm256_andnot_pd, _mm256_blendv_pd, _mm256_castsi256_pd,
+    _mm256_cmp_pd, _mm256_div_pd, _mm256_max_pd, _mm256_min_pd, _mm256_movemask_pd, _mm256_mul_pd,
+    _mm256_or_pd, _mm256_set1_pd, _mm256_setr_epi64x, _mm256_setr_pd, _mm256_sqrt_pd,
     _mm256_sub_pd, _mm256_xor_pd, _CMP_EQ_OQ, _CMP_GE_OQ, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
+    _CMP_UNORD_Q,
 };
 
 /// Number of lanes.
@@ -104,6 +106,48 @@ impl F64x4 {
         Self(_mm256_min_pd(self.0, _mm256_set1_pd(bound)))
     }
 
+    /// `self.max(other)` lane by lane, as `f64::max` for values that are not zeros of opposite
+    /// signs: where one of the two is NaN, the other.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn max_as_f64(self, other: Self) -> Self {
+        // The instruction gives its second operand where either is NaN.
+        other
+            .is_nan()
+            .select(self, Self(_mm256_max_pd(self.0, other.0)))
+    }
+
+    /// `self.min(other)` lane by lane, as `f64::min` for values that are not zeros of opposite
+    /// signs: where one of the two is NaN, the other.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn min_as_f64(self, other: Self) -> Self {
+        other
+            .is_nan()
+            .select(self, Self(_mm256_min_pd(self.0, other.0)))
+    }
+
+    /// `self < other` (false where either is NaN).
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn less(self, other: Self) -> Mask {
+        Mask(_mm256_cmp_pd::<_CMP_LT_OQ>(self.0, other.0))
+    }
+
+    /// `f64::is_nan` lane by lane.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn is_nan(self) -> Mask {
+        Mask(_mm256_cmp_pd::<_CMP_UNORD_Q>(self.0, self.0))
+    }
+
+    /// `f64::is_finite` lane by lane.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn is_finite(self) -> Mask {
+        self.abs().less(Self::splat(f64::INFINITY))
+    }
+
     /// `self > other` (false where either is NaN).
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -138,6 +182,31 @@ impl F64x4 {
 }
 
 impl Mask {
+    /// The conditions `holds`, one per lane.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn from_array(holds: [bool; LANES]) -> Self {
+        let bits = holds.map(|h| -i64::from(h));
+        Self(_mm256_castsi256_pd(_mm256_setr_epi64x(
+            bits[0], bits[1], bits[2], bits[3],
+        )))
+    }
+
+    /// The condition of each lane.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn to_array(self) -> [bool; LANES] {
+        let bits = _mm256_movemask_pd(self.0);
+        [0, 1, 2, 3].map(|lane| bits & (1 << lane) != 0)
+    }
+
+    /// Whether it holds in any lane.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn any(self) -> bool {
+        _mm256_movemask_pd(self.0) != 0
+    }
+
     /// Where `self` holds `when_true`, elsewhere `when_false`.
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -150,6 +219,20 @@ impl Mask {
     #[target_feature(enable = "avx2,fma")]
     pub(crate) fn and(self, other: Self) -> Self {
         Self(_mm256_and_pd(self.0, other.0))
+    }
+
+    /// Where either holds.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn or(self, other: Self) -> Self {
+        Self(_mm256_or_pd(self.0, other.0))
+    }
+
+    /// Where `self` holds and `other` does not.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    pub(crate) fn and_not(self, other: Self) -> Self {
+        Self(_mm256_andnot_pd(other.0, self.0))
     }
 }
 
@@ -195,11 +278,38 @@ mod tests {
                 bits(y.min_with(1e3).to_array()),
                 bits(others.map(|b| b.min(1e3)))
             );
+            // f64::max and f64::min, where neither pair is zeros of opposite signs.
+            if !(a == 0.0 && others.contains(&0.0)) {
+                assert_eq!(
+                    bits(x.max_as_f64(y).to_array()),
+                    bits(others.map(|b| a.max(b)))
+                );
+                assert_eq!(
+                    bits(x.min_as_f64(y).to_array()),
+                    bits(others.map(|b| a.min(b)))
+                );
+                assert_eq!(
+                    bits(y.max_as_f64(x).to_array()),
+                    bits(others.map(|b| b.max(a)))
+                );
+            }
             let pick = |mask: Mask| mask.select(F64x4::splat(1.0), F64x4::splat(2.0)).to_array();
             let expect = |f: fn(f64, f64) -> bool| others.map(|b| if f(a, b) { 1.0 } else { 2.0 });
             assert_eq!(pick(x.greater(y)), expect(|a, b| a > b));
             assert_eq!(pick(x.at_most(y)), expect(|a, b| a <= b));
             assert_eq!(pick(x.equal(y)), expect(|a, b| a == b));
+            assert_eq!(pick(x.less(y)), expect(|a, b| a < b));
+            assert_eq!(y.is_nan().to_array(), others.map(f64::is_nan));
+            assert_eq!(y.is_finite().to_array(), others.map(f64::is_finite));
+            let holds = others.map(|b| b > 0.5);
+            let mask = Mask::from_array(holds);
+            assert_eq!(mask.to_array(), holds);
+            assert_eq!(mask.any(), holds.contains(&true));
+            let less = x.less(y).to_array();
+            let either: [bool; LANES] = std::array::from_fn(|l| holds[l] || less[l]);
+            let only: [bool; LANES] = std::array::from_fn(|l| holds[l] && !less[l]);
+            assert_eq!(mask.or(x.less(y)).to_array(), either);
+            assert_eq!(mask.and_not(x.less(y)).to_array(), only);
             let normal = others.map(|b| if b.is_normal() { 1.0 } else { 2.0 });
             assert_eq!(pick(y.is_normal()), normal);
             let both = x.greater(y).and(y.is_normal());

@@ -14,7 +14,10 @@
 //! The four wheelsets are solved together (`solve_all`): each is set up, then their Newton
 //! iterations advance one step at a time in turn, so that the processor overlaps the four
 //! independent chains of square roots and divisions (about 20 % faster than one wheelset after
-//! the other); the arithmetic of each wheelset is the same as if it were solved alone.
+//! the other); the arithmetic of each wheelset is the same as if it were solved alone. With
+//! AVX2 the four iterations run in the lanes of one register, their arithmetic and their
+//! decisions (convergence, the next iterate, its cube root) alike, so that the iteration
+//! never leaves the registers until every wheelset has converged.
 //!
 //! Forces on the wheelset at the contact of side σ (+1 left, −1 right), in the track frame
 //! (y left, z up), with δ the contact angle in the track plane (positive when the normal on
@@ -26,7 +29,7 @@
 
 use super::instruction_set::InstructionSet;
 #[cfg(target_arch = "x86_64")]
-use super::lanes::F64x4;
+use super::lanes::{F64x4, Mask};
 #[cfg(target_arch = "x86_64")]
 use super::wheel_rail::CreepLanes;
 use super::wheel_rail::{CreepAtCreepages, CreepLaw};
@@ -239,19 +242,32 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (x + x * x2 * sine_series, 1.0 + x2 * cosine_series)
 }
 
-/// Cube root of `x`: three Halley steps `y ← y + y·((x − y³)/(2y³ + x))` (cubic convergence)
-/// from the estimate that divides the exponent bits by three (within 10 %), which leaves only
-/// rounding error (about an ulp of `f64::cbrt`). Outside [1e-150, 1e150] (zero, negative,
-/// non-finite, or where y³ could leave the range of `f64`) the library is used.
+/// Range of [`cube_root_of`]'s own iteration: within it y³ cannot leave the range of `f64`.
+const CUBE_ROOT_RANGE: (f64, f64) = (1e-150, 1e150);
+
+/// Halley steps of [`cube_root_of`]: with the estimate within 10 %, three leave only rounding.
+const CUBE_ROOT_STEPS: usize = 3;
+
+/// The estimate of `x`'s cube root that divides the exponent bits by three (within 10 % in
+/// [`CUBE_ROOT_RANGE`]).
 #[inline]
-pub(crate) fn cube_root_of(x: f64) -> f64 {
+fn cube_root_estimate(x: f64) -> f64 {
     /// Bits of 2^(1023 − 1023/3) = the exponent bias times 2/3, in the exponent field.
     const EXPONENT_OFFSET: u64 = 682 << 52;
-    if !(1e-150..=1e150).contains(&x) {
+    f64::from_bits(x.to_bits() / 3 + EXPONENT_OFFSET)
+}
+
+/// Cube root of `x`: three Halley steps `y ← y + y·((x − y³)/(2y³ + x))` (cubic convergence)
+/// from [`cube_root_estimate`], which leaves only rounding error (about an ulp of
+/// `f64::cbrt`). Outside [`CUBE_ROOT_RANGE`] (zero, negative, non-finite, or where y³ could
+/// leave the range of `f64`) the library is used.
+#[inline]
+pub(crate) fn cube_root_of(x: f64) -> f64 {
+    if !(CUBE_ROOT_RANGE.0..=CUBE_ROOT_RANGE.1).contains(&x) {
         return x.cbrt();
     }
-    let mut y = f64::from_bits(x.to_bits() / 3 + EXPONENT_OFFSET);
-    for _ in 0..3 {
+    let mut y = cube_root_estimate(x);
+    for _ in 0..CUBE_ROOT_STEPS {
         let cube = y * y * y;
         y += y * ((x - cube) / (2.0 * cube + x));
     }
@@ -750,9 +766,10 @@ impl Lockstep {
         }
     }
 
-    /// [`Lockstep::iterate_each`] with the arithmetic of the four wheelsets' iterations in the
-    /// lanes of one register ([`newton_steps_in_lanes`]); each wheelset's iterates are those of
-    /// `iterate_each` bit for bit, and each stops where it converges there.
+    /// [`Lockstep::iterate_each`] in the lanes of one register, one wheelset per lane: the
+    /// arithmetic ([`newton_steps_in_lanes`]) and the decisions of
+    /// [`NormalForceIteration::advance`] ([`LaneIteration::advance`]). Each wheelset's iterates
+    /// are those of `iterate_each` bit for bit, and each stops where it converges there.
     #[cfg(target_arch = "x86_64")]
     #[inline]
     #[target_feature(enable = "avx2,fma")]
@@ -762,23 +779,211 @@ impl Lockstep {
         wheelsets: &[Prepared; LOCKSTEP],
     ) {
         let system = LaneSystem::new(wheelsets);
-        let mut steps = [NewtonStep::default(); LOCKSTEP];
+        let mut lanes = LaneIteration::new(self);
         for iteration in 1..=MAX_NORMAL_FORCE_ITERATIONS {
-            let states = &self.states;
-            let cube_roots = [0, 1].map(|k| {
-                [
-                    states[0].cube_roots[k],
-                    states[1].cube_roots[k],
-                    states[2].cube_roots[k],
-                    states[3].cube_roots[k],
-                ]
-            });
-            newton_steps_in_lanes(&system, properties.friction, cube_roots, &mut steps);
-            if !self.advance_pending(properties, iteration, &steps) {
+            let step = newton_steps_in_lanes(&system, properties.friction, lanes.cube_roots);
+            if !lanes.advance(properties, &step, iteration, self) {
                 break;
             }
         }
+        lanes.write_back(&mut self.states);
     }
+}
+
+/// The state of the normal-force iterations of [`LOCKSTEP`] wheelsets in lanes, one wheelset
+/// per lane: the lane form of [`NormalForceIteration`].
+#[cfg(target_arch = "x86_64")]
+struct LaneIteration {
+    /// N^{1/3} of the left and right wheels.
+    cube_roots: [F64x4; 2],
+    last_correction: F64x4,
+    /// The wheelsets still iterating.
+    pending: Mask,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl LaneIteration {
+    /// The iterations of `lockstep`.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn new(lockstep: &Lockstep) -> Self {
+        let states = &lockstep.states;
+        Self {
+            cube_roots: [0, 1].map(|k| F64x4::new(states.each_ref().map(|s| s.cube_roots[k]))),
+            last_correction: F64x4::new(states.each_ref().map(|s| s.last_correction)),
+            pending: Mask::from_array(lockstep.status.map(|status| status == Status::Pending)),
+        }
+    }
+
+    /// [`NormalForceIteration::advance`] of every pending lane, with the same comparisons in
+    /// lanes; converged and failed wheelsets are recorded in `lockstep`. Whether any is still
+    /// pending.
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn advance(
+        &mut self,
+        properties: &WheelsetProperties,
+        step: &LaneStep,
+        iteration: usize,
+        lockstep: &mut Lockstep,
+    ) -> bool {
+        let correction = step.correction;
+        // Magnitudes are never −0, so `max_as_f64` is `f64::max` here.
+        let size = correction[0].abs().max_as_f64(correction[1].abs());
+        let roundoff = step.invertible.select(
+            step.roundoff_through_inverse[0]
+                .max_as_f64(step.roundoff_through_inverse[1])
+                .mul(step.inverse.abs()),
+            step.roundoff_rows[0].max_as_f64(step.roundoff_rows[1]),
+        );
+        let error = step.error_rows[0]
+            .abs()
+            .max_as_f64(step.error_rows[1].abs());
+        let tolerance = F64x4::splat(properties.tolerance);
+        // `has_converged`, then the first-order error estimate in the asymptotic range (the
+        // minimum only meets a comparison, which is the same for either zero).
+        let asymptotic =
+            F64x4::splat(ASYMPTOTIC_STEP).mul(step.normal[0].min_as_f64(step.normal[1]));
+        let converged = size
+            .less(tolerance)
+            .or(size
+                .greater(F64x4::splat(STAGNATION_RATIO).mul(self.last_correction))
+                .and(size.at_most(roundoff)))
+            .or(error.less(tolerance).and(size.less(asymptotic)));
+        let newly_converged = self.pending.and(converged);
+        if newly_converged.any() {
+            let target = step.target.map(|v| v.to_array());
+            let forces = step.forces.map(|side| side.map(|v| v.to_array()));
+            for (l, _) in newly_converged
+                .to_array()
+                .iter()
+                .enumerate()
+                .filter(|(_, &c)| c)
+            {
+                let side = |k: usize| CreepForces {
+                    longitudinal: forces[k][0][l],
+                    lateral: forces[k][1][l],
+                    spin_moment: forces[k][2][l],
+                };
+                lockstep.converged[l] = Converged {
+                    iterations: iteration,
+                    forces: [side(0), side(1)],
+                    unknowns: [target[0][l], target[1][l], target[2][l]],
+                };
+                lockstep.status[l] = Status::Converged;
+            }
+        }
+        let unconverged = self.pending.and_not(converged);
+        let finite = size.is_finite();
+        let failed = unconverged.and_not(finite);
+        if failed.any() {
+            let sizes = size.to_array();
+            for (l, _) in failed.to_array().iter().enumerate().filter(|(_, &f)| f) {
+                lockstep.status[l] = Status::Failed(WheelsetFailure::NotConverged {
+                    correction: sizes[l],
+                });
+            }
+        }
+        self.pending = unconverged.and(finite);
+        if !self.pending.any() {
+            return false;
+        }
+        self.last_correction = self.pending.select(size, self.last_correction);
+        let pending = self.pending;
+        for ((cube_root, &normal), &correction) in self
+            .cube_roots
+            .iter_mut()
+            .zip(&step.normal)
+            .zip(&correction)
+        {
+            *cube_root = pending.select(
+                next_cube_roots(*cube_root, normal, correction, pending),
+                *cube_root,
+            );
+        }
+        true
+    }
+
+    /// The iterates back into `states` (where the iterations that did not converge left them).
+    #[inline]
+    #[target_feature(enable = "avx2,fma")]
+    fn write_back(&self, states: &mut [NormalForceIteration; LOCKSTEP]) {
+        let [left, right] = self.cube_roots.map(|v| v.to_array());
+        let last = self.last_correction.to_array();
+        for (l, state) in states.iter_mut().enumerate() {
+            *state = NormalForceIteration {
+                cube_roots: [left[l], right[l]],
+                last_correction: last[l],
+            };
+        }
+    }
+}
+
+/// [`next_cube_root`] in lanes: the first-order update where it applies, elsewhere (in the
+/// lanes of `lanes`) the exact cube root.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn next_cube_roots(cube_root: F64x4, normal: F64x4, correction: F64x4, lanes: Mask) -> F64x4 {
+    let small_step = cube_root
+        .greater(F64x4::splat(0.0))
+        .and(correction.abs().less(F64x4::splat(0.1).mul(normal)));
+    let first_order =
+        cube_root.add(correction.div(F64x4::splat(3.0).mul(cube_root).mul(cube_root)));
+    let exact = lanes.and_not(small_step);
+    if !exact.any() {
+        return first_order;
+    }
+    exact.select(cube_roots_of(normal.add(correction), exact), first_order)
+}
+
+/// [`cube_root_of`] of each lane of `x` in `lanes` (the other lanes are left undefined): the
+/// Halley steps in lanes, the library for the lanes outside its range.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn cube_roots_of(x: F64x4, lanes: Mask) -> F64x4 {
+    let values = x.to_array();
+    let in_range = values.map(|x| (CUBE_ROOT_RANGE.0..=CUBE_ROOT_RANGE.1).contains(&x));
+    let mut y = F64x4::new(values.map(cube_root_estimate));
+    for _ in 0..CUBE_ROOT_STEPS {
+        y = halley_step(y, x);
+    }
+    let library = lanes.and_not(Mask::from_array(in_range));
+    if !library.any() {
+        return y;
+    }
+    let mut roots = y.to_array();
+    for (l, _) in library.to_array().iter().enumerate().filter(|(_, &b)| b) {
+        roots[l] = values[l].cbrt();
+    }
+    F64x4::new(roots)
+}
+
+/// One Halley step of [`cube_root_of`] in lanes: `y + y·((x − y³)/(2y³ + x))`.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn halley_step(y: F64x4, x: F64x4) -> F64x4 {
+    let cube = y.mul(y).mul(y);
+    y.add(y.mul(x.sub(cube).div(F64x4::splat(2.0).mul(cube).add(x))))
+}
+
+/// The arithmetic of one Newton iteration of [`LOCKSTEP`] wheelsets in lanes
+/// ([`newton_steps_in_lanes`]): [`NewtonStep`] with each field a register of four lanes.
+#[cfg(target_arch = "x86_64")]
+struct LaneStep {
+    /// F_x, F_y, M_z of the left and of the right wheels.
+    forces: [[F64x4; 3]; 2],
+    target: [F64x4; 3],
+    normal: [F64x4; 2],
+    correction: [F64x4; 2],
+    /// Where the determinant is a normal number (`NewtonStep::inverse` is `Some`).
+    invertible: Mask,
+    inverse: F64x4,
+    roundoff_rows: [F64x4; 2],
+    roundoff_through_inverse: [F64x4; 2],
+    error_rows: [F64x4; 2],
 }
 
 /// What the normal-force iteration reads of [`LOCKSTEP`] prepared wheelsets, by lane: the
@@ -816,16 +1021,10 @@ impl LaneSystem {
 /// [`Prepared::newton_step`] of the four wheelsets of `system` at their iterates `cube_roots`
 /// (left wheels, right wheels; one wheelset per lane), computed in the lanes of one register:
 /// the same operations in the same order as the scalar step, each branch as a selection.
-/// Written to `steps`.
 #[cfg(target_arch = "x86_64")]
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn newton_steps_in_lanes(
-    system: &LaneSystem,
-    friction: f64,
-    cube_roots: [[f64; LOCKSTEP]; 2],
-    steps: &mut [NewtonStep; LOCKSTEP],
-) {
+fn newton_steps_in_lanes(system: &LaneSystem, friction: f64, cube_root: [F64x4; 2]) -> LaneStep {
     let one = F64x4::splat(1.0);
     let [base, left, right] = [system.base, system.left, system.right].map(|rows| {
         [
@@ -834,7 +1033,6 @@ fn newton_steps_in_lanes(
             F64x4::new(rows[2]),
         ]
     });
-    let cube_root = [F64x4::new(cube_roots[0]), F64x4::new(cube_roots[1])];
     let left_creep = system.creep[0].forces_at_cube_roots(cube_root[0], friction);
     let right_creep = system.creep[1].forces_at_cube_roots(cube_root[1], friction);
     let (left_force, right_force) = (left_creep.lateral, right_creep.lateral);
@@ -897,51 +1095,17 @@ fn newton_steps_in_lanes(
             .mul(correction[0])
             .add(right[row].mul(right_slope).mul(correction[1]))
     };
-    let error_rows = [error_row(1), error_row(2)];
-
-    let [target_0, target_1, target_2] = [target[0], target[1], target[2]].map(|v| v.to_array());
-    let [normal_0, normal_1, correction_0, correction_1] =
-        [normal[0], normal[1], correction[0], correction[1]].map(|v| v.to_array());
-    let [roundoff_0, roundoff_1, through_0, through_1] = [
-        roundoff_rows[0],
-        roundoff_rows[1],
-        through_inverse[0],
-        through_inverse[1],
-    ]
-    .map(|v| v.to_array());
-    let [error_0, error_1, determinant, inverse] =
-        [error_rows[0], error_rows[1], determinant, inverse].map(|v| v.to_array());
-    let [left_x, left_y, left_z, right_x, right_y, right_z] = [
-        left_creep.longitudinal,
-        left_creep.lateral,
-        left_creep.spin_moment,
-        right_creep.longitudinal,
-        right_creep.lateral,
-        right_creep.spin_moment,
-    ]
-    .map(|v| v.to_array());
-    for (l, step) in steps.iter_mut().enumerate() {
-        *step = NewtonStep {
-            forces: [
-                CreepForces {
-                    longitudinal: left_x[l],
-                    lateral: left_y[l],
-                    spin_moment: left_z[l],
-                },
-                CreepForces {
-                    longitudinal: right_x[l],
-                    lateral: right_y[l],
-                    spin_moment: right_z[l],
-                },
-            ],
-            target: [target_0[l], target_1[l], target_2[l]],
-            normal: [normal_0[l], normal_1[l]],
-            correction: [correction_0[l], correction_1[l]],
-            inverse: determinant[l].is_normal().then_some(inverse[l]),
-            roundoff_rows: [roundoff_0[l], roundoff_1[l]],
-            roundoff_through_inverse: [through_0[l], through_1[l]],
-            error_rows: [error_0[l], error_1[l]],
-        };
+    LaneStep {
+        forces: [left_creep, right_creep]
+            .map(|creep| [creep.longitudinal, creep.lateral, creep.spin_moment]),
+        target,
+        normal,
+        correction,
+        invertible,
+        inverse,
+        roundoff_rows,
+        roundoff_through_inverse: through_inverse,
+        error_rows: [error_row(1), error_row(2)],
     }
 }
 
@@ -1204,5 +1368,52 @@ mod tests {
         assert!(cube_root_of(f64::NAN).is_nan());
         assert_eq!(cube_root_of(f64::INFINITY), f64::INFINITY);
         assert_eq!(cube_root_of(f64::MAX), f64::MAX.cbrt());
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn check_lane_cube_roots(values: &[f64]) {
+        for chunk in values.chunks_exact(4) {
+            let x = [chunk[0], chunk[1], chunk[2], chunk[3]];
+            let all = Mask::from_array([true; 4]);
+            let roots = cube_roots_of(F64x4::new(x), all).to_array();
+            for (root, value) in roots.iter().zip(x) {
+                assert_eq!(
+                    root.to_bits(),
+                    cube_root_of(value).to_bits(),
+                    "cbrt {value}"
+                );
+            }
+        }
+    }
+
+    /// The cube root in lanes is the scalar one bit for bit, inside its range and outside
+    /// (zero, negative, subnormal, huge, infinite, NaN), whatever its neighbours in the lanes.
+    #[test]
+    fn the_cube_root_in_lanes_is_the_scalar_one_bit_for_bit() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            -8.0,
+            1e-310,
+            1e-150,
+            1e150,
+            2e150,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -6.4e4,
+        ];
+        let mut x = 1e-160;
+        while x < 1e160 {
+            values.extend([x, x * 1.37, -x * 2.9, x * 5.1]);
+            x *= 7.3;
+        }
+        values.truncate(values.len() / 4 * 4);
+        if let InstructionSet::Avx2Fma(_) = InstructionSet::detect() {
+            // SAFETY: the processor has AVX2 and FMA (the proof above).
+            unsafe { check_lane_cube_roots(&values) }
+        }
     }
 }
