@@ -61,7 +61,9 @@ const STAGNATION_RATIO: f64 = 0.5;
 /// [`STAGNATION_RATIO`] from `previous`) while the correction is below `roundoff`, the size
 /// that rounding of the residual alone produces. Below `roundoff` the computed correction is
 /// noise, so further iterations cannot improve the solution; the accepted normal forces are
-/// then accurate to `max(tolerance, roundoff)` to first order.
+/// then accurate to `max(tolerance, roundoff)` to first order. `LaneIteration::advance`
+/// repeats this test in lanes; a change here must be made there too (the configuration test
+/// `every_instruction_set_gives_the_same_right_hand_side_bit_for_bit` compares the two).
 #[inline]
 fn has_converged(size: f64, previous: f64, tolerance: f64, roundoff: f64) -> bool {
     size < tolerance || (size > STAGNATION_RATIO * previous && size <= roundoff)
@@ -1172,7 +1174,8 @@ pub(crate) fn solve_all(
 
 /// The cube root of `normal + correction` from the cube root `cube_root` of `normal`: the
 /// Newton step in N^{1/3} (the first-order update, which keeps Newton's quadratic convergence)
-/// when the step is small, the exact cube root otherwise.
+/// when the step is small, the exact cube root otherwise. `next_cube_roots` is the same in
+/// lanes.
 #[inline]
 fn next_cube_root(cube_root: f64, normal: f64, correction: f64) -> f64 {
     if cube_root > 0.0 && correction.abs() < 0.1 * normal {
