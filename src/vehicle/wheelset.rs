@@ -891,16 +891,18 @@ impl LaneIteration {
             return false;
         }
         self.last_correction = self.pending.select(size, self.last_correction);
-        let pending = self.pending;
-        for ((cube_root, &normal), &correction) in self
-            .cube_roots
-            .iter_mut()
-            .zip(&step.normal)
-            .zip(&correction)
-        {
-            *cube_root = pending.select(
-                next_cube_roots(*cube_root, normal, correction, pending),
-                *cube_root,
+        // Indexed, not zipped iterators or a closure: those cost 3.4 % more instructions per
+        // right-hand side (callgrind, `profile_rhs cycle`).
+        #[allow(clippy::needless_range_loop)]
+        for k in 0..2 {
+            self.cube_roots[k] = self.pending.select(
+                next_cube_roots(
+                    self.cube_roots[k],
+                    step.normal[k],
+                    correction[k],
+                    self.pending,
+                ),
+                self.cube_roots[k],
             );
         }
         true
