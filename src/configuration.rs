@@ -355,6 +355,28 @@ mod tests {
         assert_eq!(state, expected);
     }
 
+    /// 400 states of the wheelsets (lateral displacements growing from the centre to the
+    /// flange in nine steps, lateral and yaw rates, yaw angles at random), each at a speed of
+    /// 50–150 m/s and a crosswind within ±20 m/s, from the seed `seed`: from rest to flange
+    /// contact and lifted wheels on the paper's curve.
+    fn wheelset_states(seed: u64) -> impl Iterator<Item = (State, Inputs)> {
+        let mut random = SplitMix64::new(seed);
+        (0..400).map(move |case| {
+            let mut uniform = |half_width: f64| half_width * (2.0 * random.next_f64() - 1.0);
+            let mut state = [0.0; STATE_COUNT];
+            let amplitude = 1.2e-3 * (case % 9) as f64;
+            for i in 0..4 {
+                state[index::WHEELSET_Y[i]] = uniform(amplitude);
+                state[index::rate(index::WHEELSET_Y[i])] = uniform(1.5);
+                state[index::WHEELSET_PSI[i]] = uniform(5e-3);
+                state[index::rate(index::WHEELSET_PSI[i])] = uniform(0.1);
+            }
+            state[index::DISTANCE] = uniform(500.0).abs();
+            let inputs = Inputs::steady(50.0 + uniform(40.0).abs() * 2.5, uniform(20.0));
+            (state, inputs)
+        })
+    }
+
     /// The right-hand side is the same bit for bit whichever instructions run it: the
     /// processor's best set (AVX2 and FMA on the machines the project is tested on) against
     /// the baseline, on states from rest to flange contact and lifted wheels on the paper's
@@ -372,20 +394,8 @@ mod tests {
                 InstructionSet::Avx2Fma(_)
             ));
         }
-        let mut random = SplitMix64::new(18);
-        let mut uniform = |half_width: f64| half_width * (2.0 * random.next_f64() - 1.0);
         let (mut evaluated, mut lifted) = (0, 0);
-        for case in 0..400 {
-            let mut state = [0.0; STATE_COUNT];
-            let amplitude = 1.2e-3 * (case % 9) as f64;
-            for i in 0..4 {
-                state[index::WHEELSET_Y[i]] = uniform(amplitude);
-                state[index::rate(index::WHEELSET_Y[i])] = uniform(1.5);
-                state[index::WHEELSET_PSI[i]] = uniform(5e-3);
-                state[index::rate(index::WHEELSET_PSI[i])] = uniform(0.1);
-            }
-            state[index::DISTANCE] = uniform(500.0).abs();
-            let inputs = Inputs::steady(50.0 + uniform(40.0).abs() * 2.5, uniform(20.0));
+        for (case, (state, inputs)) in wheelset_states(18).enumerate() {
             let mut baseline = [0.0; STATE_COUNT];
             let mut best = [0.0; STATE_COUNT];
             let time = 0.0;
@@ -413,6 +423,67 @@ mod tests {
         }
         // The states reach the flange and lift wheels, not only the tread.
         assert!(evaluated > 300, "{evaluated} states evaluated");
+        assert!(lifted > 0, "no wheel lifted");
+    }
+
+    /// The normal forces the iteration accepts (by any of its criteria, the linearised update by
+    /// Newton's quadratic rate among them) are within the stated accuracy, the tolerance, of
+    /// the forces iterated to round-off (a tolerance 10⁶ times smaller), on states from rest
+    /// to flange contact and lifted wheels on the paper's curve; so are the creep forces and
+    /// the wheelsets' accelerations, to the same tolerance through their sensitivities.
+    #[test]
+    fn the_accepted_normal_forces_are_within_the_tolerance_of_the_converged_ones() {
+        let model = Configuration::default()
+            .build_model(std::path::Path::new("."))
+            .unwrap();
+        let tolerance = model.normal_force_tolerance();
+        let converged = model.clone().with_normal_force_tolerance(1e-6 * tolerance);
+        let (mut compared, mut lifted) = (0, 0);
+        for (case, (state, inputs)) in wheelset_states(7).enumerate() {
+            let (Ok(accepted), Ok(reference)) = (
+                model.diagnostics(0.0, &state, &inputs),
+                converged.diagnostics(0.0, &state, &inputs),
+            ) else {
+                continue;
+            };
+            compared += 1;
+            for (wheelset, exact) in accepted.wheelsets.iter().zip(&reference.wheelsets) {
+                for (wheel, exact_wheel) in [
+                    (&wheelset.left, &exact.left),
+                    (&wheelset.right, &exact.right),
+                ] {
+                    let (contact, exact_contact) = (&wheel.contact, &exact_wheel.contact);
+                    lifted += usize::from(contact.lifted);
+                    let error = (contact.normal_force - exact_contact.normal_force).abs();
+                    assert!(
+                        error <= tolerance,
+                        "state {case}: N {} against {} (tolerance {tolerance} N)",
+                        contact.normal_force,
+                        exact_contact.normal_force
+                    );
+                    let (forces, exact_forces) =
+                        (&contact.creep_forces, &exact_contact.creep_forces);
+                    for (force, exact_force) in [
+                        (forces.longitudinal, exact_forces.longitudinal),
+                        (forces.lateral, exact_forces.lateral),
+                    ] {
+                        assert!(
+                            (force - exact_force).abs() <= tolerance,
+                            "state {case}: creep force {force} against {exact_force}"
+                        );
+                    }
+                }
+                let mass = Configuration::default().vehicle.wheelset.mass;
+                assert!(
+                    (wheelset.lateral_acceleration - exact.lateral_acceleration).abs() * mass
+                        <= 10.0 * tolerance,
+                    "state {case}: ÿ {} against {}",
+                    wheelset.lateral_acceleration,
+                    exact.lateral_acceleration
+                );
+            }
+        }
+        assert!(compared > 300, "{compared} states compared");
         assert!(lifted > 0, "no wheel lifted");
     }
 }

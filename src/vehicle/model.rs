@@ -499,6 +499,21 @@ impl VehicleModel {
         })
     }
 
+    /// The normal-force iteration's tolerance, N ([`NORMAL_FORCE_TOLERANCE`] of the static
+    /// axle load).
+    #[cfg(test)]
+    pub(crate) fn normal_force_tolerance(&self) -> f64 {
+        self.wheelset.tolerance
+    }
+
+    /// The model with the normal-force iteration's tolerance `tolerance`, N: the tests'
+    /// reference solutions, iterated to round-off.
+    #[cfg(test)]
+    pub(crate) fn with_normal_force_tolerance(mut self, tolerance: f64) -> Self {
+        self.wheelset.tolerance = tolerance;
+        self
+    }
+
     /// The same model on a track whose rails follow `irregularity`. The irregularity's
     /// distance is that of the leading wheelset: at the state's distance s wheelset 1 meets
     /// the irregularity at s, the others at s less their distance behind it

@@ -135,8 +135,9 @@ impl CreepLaw {
     }
 
     /// Saturated creep forces (paper Eqs. (5)–(9)) at the normal load N = `cube_root`³ with
-    /// friction coefficient `friction`, and the derivative of the lateral creep force with
-    /// respect to N (N/N), used by the Newton iteration on the normal forces: the same as
+    /// friction coefficient `friction`, and their derivatives with respect to N (dF_x/dN,
+    /// dF_y/dN, dM_z/dN in N/N, N/N and m), used by the Newton iteration on the normal forces
+    /// (the lateral one in its Jacobian, all three in its linearised last update): the same as
     /// `self.at(creepages).forces_at_cube_root(cube_root, friction)`.
     ///
     /// The load is given by its cube root because Kalker's coefficients scale with N^{2/3}, N
@@ -145,14 +146,14 @@ impl CreepLaw {
     /// ±[`MAX_CREEPAGE`], N to [`crate::contact::creep::MAX_NORMAL_LOAD_N`]) and the same
     /// Shen–Hedrick–Elkins factor (checked against [`crate::contact::creep::creep_forces`] and
     /// [`crate::contact::creep::saturation_factor`] in the tests). A load ≤ 0 gives zero
-    /// forces and a zero derivative.
+    /// forces and zero derivatives.
     #[inline]
     pub fn forces_at_cube_root(
         &self,
         creepages: &Creepages,
         cube_root: f64,
         friction: f64,
-    ) -> (CreepForces, f64) {
+    ) -> (CreepForces, CreepForces) {
         self.at(creepages).forces_at_cube_root(cube_root, friction)
     }
 
@@ -191,13 +192,13 @@ pub struct CreepAtCreepages {
 }
 
 impl CreepAtCreepages {
-    /// Saturated creep forces and `dF_y/dN` at the load N = `cube_root`³: see
-    /// [`CreepLaw::forces_at_cube_root`].
+    /// Saturated creep forces and their derivatives with respect to N at the load
+    /// N = `cube_root`³: see [`CreepLaw::forces_at_cube_root`].
     #[inline(always)]
-    pub fn forces_at_cube_root(&self, cube_root: f64, friction: f64) -> (CreepForces, f64) {
+    pub fn forces_at_cube_root(&self, cube_root: f64, friction: f64) -> (CreepForces, CreepForces) {
         let cube_root = cube_root.min(MAX_NORMAL_LOAD_CUBE_ROOT);
         if cube_root.is_nan() || cube_root <= 0.0 {
-            return (CreepForces::default(), 0.0);
+            return (CreepForces::default(), CreepForces::default());
         }
         let two_thirds = cube_root * cube_root;
         let load = two_thirds * cube_root;
@@ -210,7 +211,7 @@ impl CreepAtCreepages {
         let resultant = (longitudinal * longitudinal + lateral * lateral).sqrt();
         let limit = friction * load;
         if limit.is_nan() || limit <= 0.0 {
-            return (CreepForces::default(), 0.0);
+            return (CreepForces::default(), CreepForces::default());
         }
         let inverse_limit = 1.0 / limit;
         let u = resultant * inverse_limit;
@@ -227,19 +228,33 @@ impl CreepAtCreepages {
             lateral: epsilon * lateral,
             spin_moment: epsilon * spin_moment,
         };
-        // d/dN of F_y = ε(u)·F_y,lin with F_x,lin ∝ N^{2/3}, F_y,lin = a·N^{2/3} + b·N.
+        // d/dN of F = ε(u)·F_lin with F_x,lin ∝ N^{2/3}, F_y,lin = a·N^{2/3} + b·N and
+        // M_z,lin = c·N + d·N^{4/3}.
         let inverse_load = inverse_limit * friction;
         let longitudinal_slope = (2.0 / 3.0) * longitudinal * inverse_load;
         let lateral_slope = (2.0 / 3.0) * lateral_tangential * inverse_load + self.lateral_spin;
+        let spin_slope = self.spin_lateral + (4.0 / 3.0) * self.spin_spin * cube_root;
         if resultant == 0.0 {
-            return (forces, epsilon * lateral_slope);
+            return (
+                forces,
+                CreepForces {
+                    longitudinal: epsilon * longitudinal_slope,
+                    lateral: epsilon * lateral_slope,
+                    spin_moment: epsilon * spin_slope,
+                },
+            );
         }
         let resultant_slope =
             (longitudinal * longitudinal_slope + lateral * lateral_slope) / resultant;
         let u_slope = (resultant_slope - resultant * inverse_load) * inverse_limit;
+        let saturation_slope = epsilon_slope * u_slope;
         (
             forces,
-            epsilon_slope * u_slope * lateral + epsilon * lateral_slope,
+            CreepForces {
+                longitudinal: saturation_slope * longitudinal + epsilon * longitudinal_slope,
+                lateral: saturation_slope * lateral + epsilon * lateral_slope,
+                spin_moment: saturation_slope * spin_moment + epsilon * spin_slope,
+            },
         )
     }
 }
@@ -256,7 +271,8 @@ pub(crate) struct CreepLanes {
     spin_spin: [f64; 4],
 }
 
-/// The saturated creep forces and `dF_y/dN` of [`CreepLanes::forces_at_cube_roots`], by lane.
+/// The saturated creep forces and their derivatives with respect to N of
+/// [`CreepLanes::forces_at_cube_roots`], by lane.
 #[cfg(target_arch = "x86_64")]
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct CreepLaneForces {
@@ -266,8 +282,12 @@ pub(crate) struct CreepLaneForces {
     pub lateral: F64x4,
     /// M_z, N·m.
     pub spin_moment: F64x4,
+    /// dF_x/dN.
+    pub longitudinal_slope: F64x4,
     /// dF_y/dN.
     pub lateral_slope: F64x4,
+    /// dM_z/dN, m.
+    pub spin_slope: F64x4,
 }
 
 impl CreepLanes {
@@ -332,6 +352,11 @@ impl CreepLanes {
             .mul(lateral_tangential)
             .mul(inverse_load)
             .add(lateral_spin);
+        let spin_slope = F64x4::new(self.spin_lateral).add(
+            F64x4::splat(4.0 / 3.0)
+                .mul(F64x4::new(self.spin_spin))
+                .mul(cube_root),
+        );
         let resultant_slope = longitudinal
             .mul(longitudinal_slope)
             .add(lateral.mul(lateral_slope))
@@ -339,18 +364,24 @@ impl CreepLanes {
         let u_slope = resultant_slope
             .sub(resultant.mul(inverse_load))
             .mul(inverse_limit);
-        let slope = resultant.equal(zero).select(
-            epsilon.mul(lateral_slope),
-            epsilon_slope
-                .mul(u_slope)
-                .mul(lateral)
-                .add(epsilon.mul(lateral_slope)),
-        );
+        let saturation_slope = epsilon_slope.mul(u_slope);
+        let no_resultant = resultant.equal(zero);
+        let slope = |force: F64x4, linear_slope: F64x4| {
+            loaded.select(
+                no_resultant.select(
+                    epsilon.mul(linear_slope),
+                    saturation_slope.mul(force).add(epsilon.mul(linear_slope)),
+                ),
+                zero,
+            )
+        };
         CreepLaneForces {
             longitudinal: loaded.select(epsilon.mul(longitudinal), zero),
             lateral: loaded.select(epsilon.mul(lateral), zero),
             spin_moment: loaded.select(epsilon.mul(spin_moment), zero),
-            lateral_slope: loaded.select(slope, zero),
+            longitudinal_slope: slope(longitudinal, longitudinal_slope),
+            lateral_slope: slope(lateral, lateral_slope),
+            spin_slope: slope(spin_moment, spin_slope),
         }
     }
 }
@@ -711,8 +742,11 @@ mod tests {
             let expected = saturation_factor(linear, friction * load);
             assert!((epsilon - expected).abs() < 1e-12, "u = {u}");
         }
-        let (none, slope) = LAW.forces_at_cube_root(&CREEPAGES[1], -1.0, 0.3);
-        assert_eq!((none, slope), (CreepForces::default(), 0.0));
+        let (none, slopes) = LAW.forces_at_cube_root(&CREEPAGES[1], -1.0, 0.3);
+        assert_eq!(
+            (none, slopes),
+            (CreepForces::default(), CreepForces::default())
+        );
     }
 
     #[test]
@@ -743,18 +777,29 @@ mod tests {
         assert_eq!(index.count_at_or_below(&positions, f64::NEG_INFINITY), 0);
     }
 
+    /// The derivatives of all three creep forces with respect to N against central
+    /// differences, saturated and not (small and large creepages, friction 0.3 and 0.05) and
+    /// without creepage.
     #[test]
-    fn creep_slope_matches_finite_difference() {
-        for creepages in &CREEPAGES[..2] {
-            for load in [2e4, 5.5e4, 1.2e5] {
-                let at = |n: f64| LAW.forces_at_cube_root(creepages, n.cbrt(), 0.3);
-                let (_, slope) = at(load);
-                let h = load * 1e-6;
-                let numeric = (at(load + h).0.lateral - at(load - h).0.lateral) / (2.0 * h);
-                assert!(
-                    (slope - numeric).abs() <= 1e-6 * (numeric.abs() + 1e-3),
-                    "{slope} vs {numeric}"
-                );
+    fn creep_slopes_match_finite_differences() {
+        let component =
+            |forces: CreepForces| [forces.longitudinal, forces.lateral, forces.spin_moment];
+        for creepages in &CREEPAGES {
+            for friction in [0.3, 0.05] {
+                for load in [2e4, 5.5e4, 1.2e5] {
+                    let at = |n: f64| LAW.forces_at_cube_root(creepages, n.cbrt(), friction);
+                    let slopes = component(at(load).1);
+                    let h = load * 1e-6;
+                    let (above, below) = (component(at(load + h).0), component(at(load - h).0));
+                    for k in 0..3 {
+                        let numeric = (above[k] - below[k]) / (2.0 * h);
+                        assert!(
+                            (slopes[k] - numeric).abs() <= 1e-6 * (numeric.abs() + 1e-3),
+                            "component {k} at {load} N, μ {friction}: {} vs {numeric}",
+                            slopes[k]
+                        );
+                    }
+                }
             }
         }
     }
@@ -767,12 +812,14 @@ mod tests {
         // Loads from none (and negative) through the saturated range to the clamp, with
         // creepages from zero (no resultant) to beyond their clamp.
         let cube_roots = [-5.0, 0.0, 1.0, 12.0, 28.0, 38.0, 45.0, 2.0e3, f64::NAN];
-        let bits = |forces: CreepForces, slope: f64| {
+        let bits = |forces: CreepForces, slopes: CreepForces| {
             [
                 forces.longitudinal,
                 forces.lateral,
                 forces.spin_moment,
-                slope,
+                slopes.longitudinal,
+                slopes.lateral,
+                slopes.spin_moment,
             ]
             .map(f64::to_bits)
         };
@@ -789,23 +836,25 @@ mod tests {
             let friction = [0.3, 0.0, 0.45][case % 3];
             let lanes =
                 CreepLanes::new(laws.each_ref()).forces_at_cube_roots(F64x4::new(roots), friction);
-            let [longitudinal, lateral, spin_moment, slope] = [
-                lanes.longitudinal,
-                lanes.lateral,
-                lanes.spin_moment,
+            let lane_forces =
+                [lanes.longitudinal, lanes.lateral, lanes.spin_moment].map(|v| v.to_array());
+            let lane_slopes = [
+                lanes.longitudinal_slope,
                 lanes.lateral_slope,
+                lanes.spin_slope,
             ]
             .map(|v| v.to_array());
+            let at_lane = |values: &[[f64; 4]; 3], l: usize| CreepForces {
+                longitudinal: values[0][l],
+                lateral: values[1][l],
+                spin_moment: values[2][l],
+            };
             for l in 0..4 {
-                let (forces, scalar_slope) = laws[l].forces_at_cube_root(roots[l], friction);
-                let lane = CreepForces {
-                    longitudinal: longitudinal[l],
-                    lateral: lateral[l],
-                    spin_moment: spin_moment[l],
-                };
+                let (forces, slopes) = laws[l].forces_at_cube_root(roots[l], friction);
+                let lane = at_lane(&lane_forces, l);
                 assert_eq!(
-                    bits(lane, slope[l]),
-                    bits(forces, scalar_slope),
+                    bits(lane, at_lane(&lane_slopes, l)),
+                    bits(forces, slopes),
                     "case {case}, lane {l}: {lane:?} vs {forces:?}"
                 );
             }

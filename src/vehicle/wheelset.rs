@@ -9,7 +9,11 @@
 //! rather than iterated. The creep forces depend on N (Kalker's coefficients ∝ N^{2/3}, N,
 //! N^{4/3}; saturation μN), so N is found by Newton's method on the two normal forces, starting
 //! from the solution with the creep forces at the static wheel load (the right-hand side is a
-//! pure function of the state).
+//! pure function of the state). The accepted result is the linearised update of the last
+//! iterate, N + ΔN with the creep forces moved along their derivatives, whose error is of
+//! second order in ΔN; so the iteration can stop once Newton's quadratic rate puts that error
+//! below the tolerance (`converges_quadratically`), one iteration before the correction itself
+//! falls below it (`docs/performance.md`).
 //!
 //! The four wheelsets are solved together (`solve_all`): each is set up, then their Newton
 //! iterations advance one step at a time in turn, so that the processor overlaps the four
@@ -67,6 +71,27 @@ const STAGNATION_RATIO: f64 = 0.5;
 #[inline]
 fn has_converged(size: f64, previous: f64, tolerance: f64, roundoff: f64) -> bool {
     size < tolerance || (size > STAGNATION_RATIO * previous && size <= roundoff)
+}
+
+/// Margin on the error that Newton's quadratic rate predicts for the linearised update (see
+/// [`converges_quadratically`]): the rate's constant, estimated from two corrections, may be
+/// off by this factor.
+const QUADRATIC_MARGIN: f64 = 0.1;
+
+/// Whether accepting the linearised update by a correction of `size` leaves an error below
+/// `tolerance`, by Newton's quadratic rate: with e_{k+1} ≈ K·e_k² and K estimated from this
+/// correction and the `previous` one (K ≈ size/previous²), the update's error is about the
+/// next correction, size·(size/previous)²; it must be below [`QUADRATIC_MARGIN`]·`tolerance`,
+/// with a previous correction to estimate from (finite) and this one in the asymptotic range
+/// (below `asymptotic`, [`ASYMPTOTIC_STEP`] of the normal force). It saves the last iteration
+/// of a run that converges from afar (corrections of 26 kN, 160 N, 0.3 N: the update by 0.3 N
+/// leaves about 1e-7 N, where `has_converged` needs a fourth iteration).
+/// `LaneIteration::advance` repeats this test in lanes.
+#[inline]
+fn converges_quadratically(size: f64, previous: f64, tolerance: f64, asymptotic: f64) -> bool {
+    previous.is_finite()
+        && size < asymptotic
+        && size * size * size < QUADRATIC_MARGIN * tolerance * previous * previous
 }
 
 /// Constant properties of a wheelset in the model.
@@ -319,10 +344,15 @@ struct AffineSolution {
 }
 
 impl AffineSolution {
+    #[inline(always)]
     fn at(&self, lateral_forces: [f64; 2]) -> [f64; 3] {
-        [0, 1, 2].map(|k| {
-            self.base[k] + self.left[k] * lateral_forces[0] + self.right[k] * lateral_forces[1]
-        })
+        let [left, right] = lateral_forces;
+        let (base, on_left, on_right) = (&self.base, &self.left, &self.right);
+        [
+            base[0] + on_left[0] * left + on_right[0] * right,
+            base[1] + on_left[1] * left + on_right[1] * right,
+            base[2] + on_left[2] * left + on_right[2] * right,
+        ]
     }
 }
 
@@ -347,13 +377,26 @@ struct Prepared {
     creep: [CreepAtCreepages; 2],
 }
 
-/// The converged normal-force iteration.
+/// The converged normal-force iteration: the last iterate's creep forces, their derivatives
+/// with respect to N and Newton's correction, from which [`Prepared::finish`] takes the
+/// linearised update (see [`linearised`]).
 #[derive(Debug, Clone, Copy, Default)]
 struct Converged {
     iterations: usize,
     forces: [CreepForces; 2],
-    /// (ÿ, N_L, N_R).
-    unknowns: [f64; 3],
+    slopes: [CreepForces; 2],
+    correction: [f64; 2],
+}
+
+/// The creep forces `forces` at a load N moved to N + `correction` along their derivatives
+/// `slopes`: the accepted iterate's update, whose error is of second order in the correction.
+#[inline]
+fn linearised(forces: &CreepForces, slopes: &CreepForces, correction: f64) -> CreepForces {
+    CreepForces {
+        longitudinal: forces.longitudinal + slopes.longitudinal * correction,
+        lateral: forces.lateral + slopes.lateral * correction,
+        spin_moment: forces.spin_moment + slopes.spin_moment * correction,
+    }
 }
 
 /// Where a wheelset's normal-force iteration stands.
@@ -384,10 +427,12 @@ impl NormalForceIteration {
     /// convergence writes the result to `converged`, otherwise moves to the next iterate.
     /// Converged (see [`has_converged`]) when the correction is below the absolute tolerance,
     /// when the first-order error estimate is below it in the range of quadratic convergence,
-    /// or when the correction stagnates at the round-off of the residual; the accepted normal
-    /// forces are then accurate to `max(tolerance, roundoff)` (first order), where `roundoff`
-    /// is [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through
-    /// the inverse Jacobian.
+    /// when the correction stagnates at the round-off of the residual, or when Newton's rate
+    /// puts the linearised update's error below the tolerance ([`converges_quadratically`]);
+    /// the accepted normal forces (the linearised update, see [`Prepared::finish`]) are then
+    /// accurate to `max(tolerance, roundoff)`, where `roundoff` is
+    /// [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through the
+    /// inverse Jacobian.
     #[inline(always)]
     fn advance(
         &mut self,
@@ -407,13 +452,17 @@ impl NormalForceIteration {
         };
         let error = step.error_rows[0].abs().max(step.error_rows[1].abs());
         let normal = step.normal;
-        if has_converged(size, self.last_correction, properties.tolerance, roundoff)
-            || (error < properties.tolerance && size < ASYMPTOTIC_STEP * normal[0].min(normal[1]))
+        let tolerance = properties.tolerance;
+        let asymptotic = ASYMPTOTIC_STEP * normal[0].min(normal[1]);
+        if has_converged(size, self.last_correction, tolerance, roundoff)
+            || (error < tolerance && size < asymptotic)
+            || converges_quadratically(size, self.last_correction, tolerance, asymptotic)
         {
             *converged = Converged {
                 iterations: iteration,
                 forces: step.forces,
-                unknowns: step.target,
+                slopes: step.slopes,
+                correction,
             };
             return Status::Converged;
         }
@@ -434,8 +483,8 @@ impl NormalForceIteration {
 struct NewtonStep {
     /// Creep forces of the left and right wheel at the iterate.
     forces: [CreepForces; 2],
-    /// (ÿ, N_L, N_R) of the linear system for these creep forces.
-    target: [f64; 3],
+    /// Their derivatives with respect to the normal force.
+    slopes: [CreepForces; 2],
     /// The iterate's normal forces N = c³.
     normal: [f64; 2],
     /// Newton's correction of the normal forces.
@@ -446,7 +495,8 @@ struct NewtonStep {
     roundoff_rows: [f64; 2],
     /// The round-off bounds through the adjugate of the Jacobian (the inverse times det).
     roundoff_through_inverse: [f64; 2],
-    /// (I − J)·correction, the first-order error of the accepted forces, by row.
+    /// (I − J)·correction, by row: the first-order error of the iterate's own solution, which
+    /// the linearised update removes.
     error_rows: [f64; 2],
 }
 
@@ -571,14 +621,15 @@ impl Prepared {
         Ok(())
     }
 
-    /// Creep forces of wheel `k` and their lateral slope at the normal force `cube_root`³.
+    /// Creep forces of wheel `k` and their derivatives with respect to N at the normal force
+    /// `cube_root`³.
     #[inline]
     fn creep(
         &self,
         properties: &WheelsetProperties,
         k: usize,
         cube_root: f64,
-    ) -> (CreepForces, f64) {
+    ) -> (CreepForces, CreepForces) {
         self.creep[k].forces_at_cube_root(cube_root, properties.friction)
     }
 
@@ -588,8 +639,9 @@ impl Prepared {
     #[inline(always)]
     fn newton_step(&self, properties: &WheelsetProperties, cube_roots: [f64; 2]) -> NewtonStep {
         let full = &self.full;
-        let (left_forces, left_slope) = self.creep(properties, 0, cube_roots[0]);
-        let (right_forces, right_slope) = self.creep(properties, 1, cube_roots[1]);
+        let (left_forces, left_slopes) = self.creep(properties, 0, cube_roots[0]);
+        let (right_forces, right_slopes) = self.creep(properties, 1, cube_roots[1]);
+        let (left_slope, right_slope) = (left_slopes.lateral, right_slopes.lateral);
         let target = full.at([left_forces.lateral, right_forces.lateral]);
         let normal = cube_roots.map(|c| c * c * c);
         let residual = [normal[0] - target[1], normal[1] - target[2]];
@@ -619,16 +671,16 @@ impl Prepared {
                     + (full.right[row] * right_forces.lateral).abs())
         };
         let roundoff_rows = [roundoff_of_row(1), roundoff_of_row(2)];
-        // The accepted normal forces are `target`, the solution of the linear system for the
-        // creep forces at the current iterate; their error is (I − J)·(iterate − solution) ≈
-        // (I − J)·(−correction) to first order.
+        // The solution of the linear system for the creep forces at the current iterate,
+        // `target`, has the error (I − J)·(iterate − solution) ≈ (I − J)·(−correction) to
+        // first order; the accepted linearised update removes it.
         let error_rows = [1, 2].map(|row| {
             full.left[row] * left_slope * correction[0]
                 + full.right[row] * right_slope * correction[1]
         });
         NewtonStep {
             forces: [left_forces, right_forces],
-            target,
+            slopes: [left_slopes, right_slopes],
             normal,
             correction,
             inverse,
@@ -641,8 +693,10 @@ impl Prepared {
         }
     }
 
-    /// The solution of `motion` from the converged iteration into `solution`: lifted wheels,
-    /// contact forces and the yaw acceleration.
+    /// The solution of `motion` from the converged iteration into `solution`: the linearised
+    /// update of the last iterate (normal forces N + ΔN, creep forces moved along their
+    /// derivatives by ΔN, the unknowns solved with those), lifted wheels, contact forces and
+    /// the yaw acceleration.
     #[inline(always)]
     fn finish(
         &self,
@@ -651,7 +705,13 @@ impl Prepared {
         converged: &Converged,
         solution: &mut WheelsetSolution,
     ) -> Result<(), WheelsetFailure> {
-        let (mut forces, mut unknowns) = (converged.forces, converged.unknowns);
+        let (iterate, slopes, correction) =
+            (&converged.forces, &converged.slopes, converged.correction);
+        let mut forces = [
+            linearised(&iterate[0], &slopes[0], correction[0]),
+            linearised(&iterate[1], &slopes[1], correction[1]),
+        ];
+        let mut unknowns = self.full.at([forces[0].lateral, forces[1].lateral]);
         let contact = &motion.contact.contact;
         let track = motion.track;
         let mut lifted = [unknowns[1] < 0.0, unknowns[2] < 0.0];
@@ -842,35 +902,48 @@ impl LaneIteration {
             .abs()
             .max_as_f64(step.error_rows[1].abs());
         let tolerance = F64x4::splat(properties.tolerance);
-        // `has_converged`, then the first-order error estimate in the asymptotic range (the
-        // minimum only meets a comparison, which is the same for either zero).
+        let previous = self.last_correction;
+        // `has_converged`, the first-order error estimate in the asymptotic range (the
+        // minimum only meets a comparison, which is the same for either zero), then
+        // `converges_quadratically`.
         let asymptotic =
             F64x4::splat(ASYMPTOTIC_STEP).mul(step.normal[0].min_as_f64(step.normal[1]));
+        let quadratic = previous.is_finite().and(size.less(asymptotic)).and(
+            size.mul(size).mul(size).less(
+                F64x4::splat(QUADRATIC_MARGIN)
+                    .mul(tolerance)
+                    .mul(previous)
+                    .mul(previous),
+            ),
+        );
         let converged = size
             .less(tolerance)
             .or(size
-                .greater(F64x4::splat(STAGNATION_RATIO).mul(self.last_correction))
+                .greater(F64x4::splat(STAGNATION_RATIO).mul(previous))
                 .and(size.at_most(roundoff)))
-            .or(error.less(tolerance).and(size.less(asymptotic)));
+            .or(error.less(tolerance).and(size.less(asymptotic)))
+            .or(quadratic);
         let newly_converged = self.pending.and(converged);
         if newly_converged.any() {
-            let target = step.target.map(|v| v.to_array());
-            let forces = step.forces.map(|side| side.map(|v| v.to_array()));
+            let forces = by_wheel(&step.forces);
+            let slopes = by_wheel(&step.slopes);
+            let corrections = [correction[0].to_array(), correction[1].to_array()];
             for (l, _) in newly_converged
                 .to_array()
                 .iter()
                 .enumerate()
                 .filter(|(_, &c)| c)
             {
-                let side = |k: usize| CreepForces {
-                    longitudinal: forces[k][0][l],
-                    lateral: forces[k][1][l],
-                    spin_moment: forces[k][2][l],
+                let wheel = |values: &[[[f64; LOCKSTEP]; 3]; 2], k: usize| CreepForces {
+                    longitudinal: values[k][0][l],
+                    lateral: values[k][1][l],
+                    spin_moment: values[k][2][l],
                 };
                 lockstep.converged[l] = Converged {
                     iterations: iteration,
-                    forces: [side(0), side(1)],
-                    unknowns: [target[0][l], target[1][l], target[2][l]],
+                    forces: [wheel(&forces, 0), wheel(&forces, 1)],
+                    slopes: [wheel(&slopes, 0), wheel(&slopes, 1)],
+                    correction: [corrections[0][l], corrections[1][l]],
                 };
                 lockstep.status[l] = Status::Converged;
             }
@@ -921,6 +994,24 @@ impl LaneIteration {
             };
         }
     }
+}
+
+/// The lanes of the left and right wheels' three creep quantities (F_x, F_y, M_z or their
+/// derivatives), by wheel, quantity and lane. Written out: as nested `map`s the compiler
+/// leaves them as calls.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn by_wheel(values: &[[F64x4; 3]; 2]) -> [[[f64; LOCKSTEP]; 3]; 2] {
+    let [left, right] = values;
+    [
+        [left[0].to_array(), left[1].to_array(), left[2].to_array()],
+        [
+            right[0].to_array(),
+            right[1].to_array(),
+            right[2].to_array(),
+        ],
+    ]
 }
 
 /// [`next_cube_root`] in lanes: the first-order update where it applies, elsewhere (in the
@@ -979,7 +1070,8 @@ fn halley_step(y: F64x4, x: F64x4) -> F64x4 {
 struct LaneStep {
     /// F_x, F_y, M_z of the left and of the right wheels.
     forces: [[F64x4; 3]; 2],
-    target: [F64x4; 3],
+    /// dF_x/dN, dF_y/dN, dM_z/dN of the left and of the right wheels.
+    slopes: [[F64x4; 3]; 2],
     normal: [F64x4; 2],
     correction: [F64x4; 2],
     /// Where the determinant is a normal number (`NewtonStep::inverse` is `Some`).
@@ -1004,12 +1096,15 @@ struct LaneSystem {
 impl LaneSystem {
     #[inline(always)]
     fn new(wheelsets: &[Prepared; LOCKSTEP]) -> Self {
+        // Loops, not nested `map`s, which the compiler leaves as calls.
         let rows = |part: fn(&AffineSolution) -> &[f64; 3]| {
-            [0, 1, 2].map(|row| {
-                wheelsets
-                    .each_ref()
-                    .map(|wheelset| part(&wheelset.full)[row])
-            })
+            let mut rows = [[0.0; LOCKSTEP]; 3];
+            for (lane, wheelset) in wheelsets.iter().enumerate() {
+                for (row, value) in rows.iter_mut().zip(part(&wheelset.full)) {
+                    row[lane] = *value;
+                }
+            }
+            rows
         };
         Self {
             creep: [0, 1].map(|side| {
@@ -1030,13 +1125,23 @@ impl LaneSystem {
 #[target_feature(enable = "avx2,fma")]
 fn newton_steps_in_lanes(system: &LaneSystem, friction: f64, cube_root: [F64x4; 2]) -> LaneStep {
     let one = F64x4::splat(1.0);
-    let [base, left, right] = [system.base, system.left, system.right].map(|rows| {
-        [
-            F64x4::new(rows[0]),
-            F64x4::new(rows[1]),
-            F64x4::new(rows[2]),
-        ]
-    });
+    // Written out: as a `map` over the three the compiler leaves a call.
+    let (base, left, right) = (&system.base, &system.left, &system.right);
+    let base = [
+        F64x4::new(base[0]),
+        F64x4::new(base[1]),
+        F64x4::new(base[2]),
+    ];
+    let left = [
+        F64x4::new(left[0]),
+        F64x4::new(left[1]),
+        F64x4::new(left[2]),
+    ];
+    let right = [
+        F64x4::new(right[0]),
+        F64x4::new(right[1]),
+        F64x4::new(right[2]),
+    ];
     let left_creep = system.creep[0].forces_at_cube_roots(cube_root[0], friction);
     let right_creep = system.creep[1].forces_at_cube_roots(cube_root[1], friction);
     let (left_force, right_force) = (left_creep.lateral, right_creep.lateral);
@@ -1100,9 +1205,30 @@ fn newton_steps_in_lanes(system: &LaneSystem, friction: f64, cube_root: [F64x4; 
             .add(right[row].mul(right_slope).mul(correction[1]))
     };
     LaneStep {
-        forces: [left_creep, right_creep]
-            .map(|creep| [creep.longitudinal, creep.lateral, creep.spin_moment]),
-        target,
+        forces: [
+            [
+                left_creep.longitudinal,
+                left_creep.lateral,
+                left_creep.spin_moment,
+            ],
+            [
+                right_creep.longitudinal,
+                right_creep.lateral,
+                right_creep.spin_moment,
+            ],
+        ],
+        slopes: [
+            [
+                left_creep.longitudinal_slope,
+                left_creep.lateral_slope,
+                left_creep.spin_slope,
+            ],
+            [
+                right_creep.longitudinal_slope,
+                right_creep.lateral_slope,
+                right_creep.spin_slope,
+            ],
+        ],
         normal,
         correction,
         invertible,
@@ -1189,15 +1315,18 @@ fn next_cube_root(cube_root: f64, normal: f64, correction: f64) -> f64 {
 
 /// The lateral and vertical equations with the normal force of each lifted wheel held at zero
 /// (the roll equation is dropped: a lifted wheelset leaves the rigid contact constraint).
-/// `creep(k, c)` gives the creep forces of wheel k and their lateral slope at N = c³.
-/// Returns the creep forces and (ÿ, N_L, N_R).
+/// `creep(k, c)` gives the creep forces of wheel k and their derivatives with respect to N at
+/// N = c³. Newton's iteration on the carrying wheel's load converges as the two-wheel one
+/// does (below the tolerance, or by its quadratic rate, see [`converges_quadratically`]) and
+/// returns the linearised update of its last iterate. Returns the creep forces and
+/// (ÿ, N_L, N_R).
 fn solve_lifted(
     properties: &WheelsetProperties,
     matrix: &[[f64; 3]; 3],
     base: &[f64; 3],
     columns: [&[f64; 3]; 2],
     lifted: [bool; 2],
-    creep: impl Fn(usize, f64) -> (CreepForces, f64),
+    creep: impl Fn(usize, f64) -> (CreepForces, CreepForces),
 ) -> Result<([CreepForces; 2], [f64; 3]), WheelsetFailure> {
     let mut forces = [CreepForces::default(); 2];
     let Some(carrying) = (0..2).find(|&k| !lifted[k]) else {
@@ -1224,27 +1353,34 @@ fn solve_lifted(
     let base_solution = solve2([base[0], base[1]]);
     let force_solution = solve2([column[0], column[1]]);
     let mut cube_root = properties.static_normal_force_cube_root;
+    let mut previous = f64::INFINITY;
     for _ in 0..MAX_NORMAL_FORCE_ITERATIONS {
-        let (creep_forces, slope) = creep(carrying, cube_root);
+        let (creep_forces, slopes) = creep(carrying, cube_root);
         let target = base_solution[1] + force_solution[1] * creep_forces.lateral;
         let normal = cube_root * cube_root * cube_root;
         let residual = normal - target;
-        let derivative = 1.0 - force_solution[1] * slope;
+        let derivative = 1.0 - force_solution[1] * slopes.lateral;
         let correction = if derivative.is_normal() {
             -residual / derivative
         } else {
             -residual
         };
-        if correction.abs() < properties.tolerance {
-            forces[carrying] = creep_forces;
+        let size = correction.abs();
+        let tolerance = properties.tolerance;
+        if size < tolerance
+            || converges_quadratically(size, previous, tolerance, ASYMPTOTIC_STEP * normal)
+        {
+            let carried = linearised(&creep_forces, &slopes, correction);
+            forces[carrying] = carried;
             let mut unknowns = [
-                base_solution[0] + force_solution[0] * creep_forces.lateral,
+                base_solution[0] + force_solution[0] * carried.lateral,
                 0.0,
                 0.0,
             ];
-            unknowns[1 + carrying] = target;
+            unknowns[1 + carrying] = base_solution[1] + force_solution[1] * carried.lateral;
             return Ok((forces, unknowns));
         }
+        previous = size;
         cube_root = next_cube_root(cube_root, normal, correction);
     }
     Err(WheelsetFailure::NotConverged {
@@ -1282,6 +1418,60 @@ mod tests {
         // Still shrinking at Newton's rate, or stagnating above round-off: not converged.
         assert!(!has_converged(4e-4, 1e-3, tolerance, roundoff));
         assert!(!has_converged(2e-3, 2.1e-3, tolerance, roundoff));
+    }
+
+    /// The linearised update is accepted where Newton's rate puts the next correction below a
+    /// tenth of the tolerance, and only then: not on the first iteration, not outside the
+    /// asymptotic range, not where the corrections shrink too slowly.
+    #[test]
+    fn the_linearised_update_is_accepted_where_newtons_rate_leaves_less_than_the_tolerance() {
+        let (tolerance, asymptotic) = (1.1e-4, 5.5);
+        // A run from the static load: 26 kN, 160 N, 0.3 N; the update by 0.3 N leaves about
+        // 0.3·(0.3/160)² ≈ 1e-6 N.
+        assert!(!converges_quadratically(
+            2.6e4,
+            f64::INFINITY,
+            tolerance,
+            asymptotic
+        ));
+        assert!(!converges_quadratically(
+            160.0, 2.6e4, tolerance, asymptotic
+        ));
+        assert!(converges_quadratically(0.3, 160.0, tolerance, asymptotic));
+        // The prediction against the margin: 1e-2·(1e-2/3)² ≈ 1.1e-7 against 1.1e-5 accepts,
+        // 1e-2·(1e-2/1e-1)² = 1e-4 does not.
+        assert!(converges_quadratically(1e-2, 3.0, tolerance, asymptotic));
+        assert!(!converges_quadratically(1e-2, 1e-1, tolerance, asymptotic));
+        // Outside the asymptotic range the rate is not trusted, however small the prediction.
+        assert!(!converges_quadratically(6.0, 1e6, tolerance, asymptotic));
+        // No previous correction to estimate the rate from.
+        assert!(!converges_quadratically(
+            1e-3,
+            f64::INFINITY,
+            tolerance,
+            asymptotic
+        ));
+    }
+
+    /// The linearised update of the creep forces is their first-order Taylor step.
+    #[test]
+    fn the_linearised_forces_move_along_their_derivatives() {
+        let forces = CreepForces {
+            longitudinal: 100.0,
+            lateral: -2_000.0,
+            spin_moment: 3.0,
+        };
+        let slopes = CreepForces {
+            longitudinal: 0.01,
+            lateral: -0.03,
+            spin_moment: 1e-4,
+        };
+        let moved = linearised(&forces, &slopes, 2.0);
+        assert_eq!(
+            [moved.longitudinal, moved.lateral, moved.spin_moment],
+            [100.02, -2_000.06, 3.0002]
+        );
+        assert_eq!(linearised(&forces, &slopes, 0.0), forces);
     }
 
     /// Newton's method on `N = T(N)` with `T(N) = c·N^{2/3}`, with `T` evaluated as a
