@@ -284,21 +284,27 @@ fn cube_root_estimate(x: f64) -> f64 {
     f64::from_bits(x.to_bits() / 3 + EXPONENT_OFFSET)
 }
 
-/// Cube root of `x`: three Halley steps `y ← y + y·((x − y³)/(2y³ + x))` (cubic convergence)
-/// from [`cube_root_estimate`], which leaves only rounding error (about an ulp of
-/// `f64::cbrt`). Outside [`CUBE_ROOT_RANGE`] (zero, negative, non-finite, or where y³ could
-/// leave the range of `f64`) the library is used.
+/// Cube root of `x`: three Halley steps `y ← y + y·((|x| − y³)/(2y³ + |x|))` (cubic
+/// convergence) from [`cube_root_estimate`] of |x|, with the sign of `x` restored (∛ is odd),
+/// which leaves only rounding error (about an ulp of `f64::cbrt`). Negative arguments are the
+/// iterates of a wheel that lifts. Where |x| is outside [`CUBE_ROOT_RANGE`] (zero,
+/// non-finite, or where y³ could leave the range of `f64`) the library is used.
 #[inline]
 pub(crate) fn cube_root_of(x: f64) -> f64 {
-    if !(CUBE_ROOT_RANGE.0..=CUBE_ROOT_RANGE.1).contains(&x) {
+    let magnitude = x.abs();
+    if !(CUBE_ROOT_RANGE.0..=CUBE_ROOT_RANGE.1).contains(&magnitude) {
         return x.cbrt();
     }
-    let mut y = cube_root_estimate(x);
+    let mut y = cube_root_estimate(magnitude);
     for _ in 0..CUBE_ROOT_STEPS {
         let cube = y * y * y;
-        y += y * ((x - cube) / (2.0 * cube + x));
+        y += y * ((magnitude - cube) / (2.0 * cube + magnitude));
     }
-    y
+    if x < 0.0 {
+        -y
+    } else {
+        y
+    }
 }
 
 /// Inverse of a 3×3 matrix, `None` if it is singular.
@@ -1033,17 +1039,21 @@ fn next_cube_roots(cube_root: F64x4, normal: F64x4, correction: F64x4, lanes: Ma
 }
 
 /// [`cube_root_of`] of each lane of `x` in `lanes` (the other lanes are left undefined): the
-/// Halley steps in lanes, the library for the lanes outside its range.
+/// Halley steps on |x| in lanes with the sign restored, the library for the lanes whose |x| is
+/// outside its range.
 #[cfg(target_arch = "x86_64")]
 #[inline]
 #[target_feature(enable = "avx2,fma")]
 fn cube_roots_of(x: F64x4, lanes: Mask) -> F64x4 {
     let values = x.to_array();
-    let in_range = values.map(|x| (CUBE_ROOT_RANGE.0..=CUBE_ROOT_RANGE.1).contains(&x));
-    let mut y = F64x4::new(values.map(cube_root_estimate));
+    let magnitude = x.abs();
+    let magnitudes = magnitude.to_array();
+    let in_range = magnitudes.map(|m| (CUBE_ROOT_RANGE.0..=CUBE_ROOT_RANGE.1).contains(&m));
+    let mut y = F64x4::new(magnitudes.map(cube_root_estimate));
     for _ in 0..CUBE_ROOT_STEPS {
-        y = halley_step(y, x);
+        y = halley_step(y, magnitude);
     }
+    let y = x.less(F64x4::splat(0.0)).select(y.neg(), y);
     let library = lanes.and_not(Mask::from_array(in_range));
     if !library.any() {
         return y;
@@ -1545,7 +1555,7 @@ mod tests {
     fn cube_root_is_that_of_the_library() {
         let mut x = 1e-160;
         while x < 1e160 {
-            for y in [x, x * 1.37, x * 2.9, x * 5.1] {
+            for y in [x, x * 1.37, x * 2.9, x * 5.1, -x, -x * 2.9] {
                 let root = cube_root_of(y);
                 assert!(
                     ulps(root, y.cbrt()) <= 1,
@@ -1558,8 +1568,13 @@ mod tests {
         for load in [1.0, 1e3, 2.2e4, 5.5e4, 6.1e4, 1.5e5, 1e9] {
             assert!(ulps(cube_root_of(load), load.cbrt()) <= 1);
         }
-        assert_eq!(cube_root_of(0.0), 0.0);
+        for load in [-1.0, -2.2e4, -5.5e4, -1.5e5] {
+            assert_eq!(cube_root_of(load), -cube_root_of(-load));
+        }
+        assert_eq!(cube_root_of(0.0).to_bits(), 0.0f64.to_bits());
+        assert_eq!(cube_root_of(-0.0).to_bits(), (-0.0f64).to_bits());
         assert_eq!(cube_root_of(-8.0), -2.0);
+        assert_eq!(cube_root_of(f64::NEG_INFINITY), f64::NEG_INFINITY);
         assert!(cube_root_of(f64::NAN).is_nan());
         assert_eq!(cube_root_of(f64::INFINITY), f64::INFINITY);
         assert_eq!(cube_root_of(f64::MAX), f64::MAX.cbrt());
@@ -1599,6 +1614,10 @@ mod tests {
             f64::NEG_INFINITY,
             f64::NAN,
             -6.4e4,
+            -1e-310,
+            -1e-150,
+            -1e150,
+            -2e150,
         ];
         let mut x = 1e-160;
         while x < 1e160 {
