@@ -110,11 +110,18 @@ pub(crate) fn evaluate<S: OdeSystem<N>, const N: usize>(
     system
         .derivatives(t, x, out)
         .map_err(|error| IntegrationError::System { time: t, error })?;
-    if out.iter().all(|v| v.is_finite()) {
+    if all_finite(out) {
         Ok(())
     } else {
         Err(IntegrationError::NotFinite { time: t })
     }
+}
+
+/// Whether every value is finite. Without an early exit, so that the compiler tests the values
+/// side by side in vector registers (`Iterator::all` tests one value per branch).
+#[inline]
+pub(crate) fn all_finite<const N: usize>(values: &[f64; N]) -> bool {
+    values.iter().fold(true, |finite, v| finite & v.is_finite())
 }
 
 /// `x + h·Σ b_i·k_i` for the stages `k`.
@@ -134,4 +141,31 @@ pub(crate) fn combine<const N: usize>(
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every position and every kind of non-finite value is found.
+    #[test]
+    fn all_finite_finds_any_nan_or_infinity() {
+        let finite = [
+            1.0,
+            -2.5e300,
+            0.0,
+            -0.0,
+            5e-324,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+        ];
+        assert!(all_finite(&finite));
+        for position in 0..finite.len() {
+            for bad in [f64::NAN, -f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let mut values = finite;
+                values[position] = bad;
+                assert!(!all_finite(&values), "{bad} at {position}");
+            }
+        }
+    }
 }

@@ -1,7 +1,7 @@
 //! The classical fourth-order Runge–Kutta method with a fixed step (the paper's integrator,
 //! §3; Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, 1993, §II.1).
 
-use super::{combine, evaluate, IntegrationError, OdeSystem};
+use super::{all_finite, combine, evaluate, IntegrationError, OdeSystem};
 use nalgebra::Complex;
 
 /// One classical Runge–Kutta step of size `h` from `(t, x)`.
@@ -35,7 +35,7 @@ pub fn step<S: OdeSystem<N>, const N: usize>(
         h / 6.0,
         &[(1.0, &k1), (2.0, &k2), (2.0, &k3), (1.0, &k4)],
     );
-    if next.iter().all(|v| v.is_finite()) {
+    if all_finite(&next) {
         Ok(next)
     } else {
         Err(IntegrationError::NotFinite { time: t + h })
@@ -180,5 +180,29 @@ mod tests {
             instability(&[Complex::new(50.0, 0.0)], 1.0).is_none(),
             "a growing mode is physics, not numerics"
         );
+    }
+
+    /// A system whose derivative becomes NaN at t ≥ 0.5.
+    struct BreaksDown;
+
+    impl OdeSystem<2> for BreaksDown {
+        type Error = ();
+        fn derivatives(&self, t: f64, _x: &[f64; 2], d: &mut [f64; 2]) -> Result<(), ()> {
+            *d = [1.0, if t >= 0.5 { f64::NAN } else { 0.0 }];
+            Ok(())
+        }
+    }
+
+    /// A non-finite derivative stops the integration at the stage that produced it, and the
+    /// state of the last completed step is kept.
+    #[test]
+    fn a_non_finite_derivative_stops_the_integration() {
+        let mut x = [0.0, 0.0];
+        let result = integrate(&BreaksDown, 0.0, &mut x, 1.0, 0.1, |_, _| {});
+        let Err(IntegrationError::NotFinite { time }) = result else {
+            panic!("{result:?}");
+        };
+        assert!((0.45..=0.55).contains(&time), "stopped at {time}");
+        assert!(x.iter().all(|v| v.is_finite()), "{x:?}");
     }
 }
