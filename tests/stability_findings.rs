@@ -299,7 +299,10 @@ fn even_harmonics_are_absent_on_straight_track_and_present_on_the_curve_and_with
     // Straight track with the 10.7 m/s centrifugal wind: the side force makes the motion
     // asymmetric, as the cant deficiency does on the curve.
     // Its finite cycles (830–890 km/h, 1.7–2.2 mm) are flange-contact motions close to flange
-    // climb: continued for 28 s more, the largest (890 km/h) ends in a normal-force failure.
+    // climb, the states on which the normal-force iteration once stalled above its tolerance
+    // (issue 18; this path now reaches them). Continued for 60 s (`railhunt limit-cycle --pair
+    // S1002-UIC60-1in40 --case straight-crosswind-10.7 --speed 890 --duration 60`) the cycles at
+    // 850–890 km/h hold; the one at 830 km/h climbs the flange after 8 s.
     // The middle of the stretch is taken, as `railhunt spectrum --speed 850` does.
     let cycle = windy_result
         .path
