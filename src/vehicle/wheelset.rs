@@ -383,15 +383,12 @@ struct Prepared {
     creep: [CreepAtCreepages; 2],
 }
 
-/// The converged normal-force iteration: the last iterate's creep forces, their derivatives
-/// with respect to N and Newton's correction, from which [`Prepared::finish`] takes the
-/// linearised update (see [`linearised`]).
+/// The converged normal-force iteration: the creep forces of its linearised update (the last
+/// iterate's, moved along their derivatives by Newton's correction, see [`linearised`]).
 #[derive(Debug, Clone, Copy, Default)]
 struct Converged {
     iterations: usize,
     forces: [CreepForces; 2],
-    slopes: [CreepForces; 2],
-    correction: [f64; 2],
 }
 
 /// The creep forces `forces` at a load N moved to N + `correction` along their derivatives
@@ -435,7 +432,7 @@ impl NormalForceIteration {
     /// when the first-order error estimate is below it in the range of quadratic convergence,
     /// when the correction stagnates at the round-off of the residual, or when Newton's rate
     /// puts the linearised update's error below the tolerance ([`converges_quadratically`]);
-    /// the accepted normal forces (the linearised update, see [`Prepared::finish`]) are then
+    /// the accepted normal forces (the linearised update, see [`linearised`]) are then
     /// accurate to `max(tolerance, roundoff)`, where `roundoff` is
     /// [`RESIDUAL_ROUNDOFF_ULPS`]·ε times the magnitudes of the residual's terms, through the
     /// inverse Jacobian.
@@ -466,9 +463,10 @@ impl NormalForceIteration {
         {
             *converged = Converged {
                 iterations: iteration,
-                forces: step.forces,
-                slopes: step.slopes,
-                correction,
+                forces: [
+                    linearised(&step.forces[0], &step.slopes[0], correction[0]),
+                    linearised(&step.forces[1], &step.slopes[1], correction[1]),
+                ],
             };
             return Status::Converged;
         }
@@ -699,10 +697,9 @@ impl Prepared {
         }
     }
 
-    /// The solution of `motion` from the converged iteration into `solution`: the linearised
-    /// update of the last iterate (normal forces N + ΔN, creep forces moved along their
-    /// derivatives by ΔN, the unknowns solved with those), lifted wheels, contact forces and
-    /// the yaw acceleration.
+    /// The solution of `motion` from the converged iteration into `solution`: the unknowns
+    /// (ÿ, N_L, N_R) solved with the creep forces of the linearised update (whose normal forces
+    /// are N + ΔN), lifted wheels, contact forces and the yaw acceleration.
     #[inline(always)]
     fn finish(
         &self,
@@ -711,12 +708,7 @@ impl Prepared {
         converged: &Converged,
         solution: &mut WheelsetSolution,
     ) -> Result<(), WheelsetFailure> {
-        let (iterate, slopes, correction) =
-            (&converged.forces, &converged.slopes, converged.correction);
-        let mut forces = [
-            linearised(&iterate[0], &slopes[0], correction[0]),
-            linearised(&iterate[1], &slopes[1], correction[1]),
-        ];
+        let mut forces = converged.forces;
         let mut unknowns = self.full.at([forces[0].lateral, forces[1].lateral]);
         let contact = &motion.contact.contact;
         let track = motion.track;
@@ -931,9 +923,7 @@ impl LaneIteration {
             .or(quadratic);
         let newly_converged = self.pending.and(converged);
         if newly_converged.any() {
-            let forces = by_wheel(&step.forces);
-            let slopes = by_wheel(&step.slopes);
-            let corrections = [correction[0].to_array(), correction[1].to_array()];
+            let forces = linearised_by_wheel(&step.forces, &step.slopes, &correction);
             for (l, _) in newly_converged
                 .to_array()
                 .iter()
@@ -948,8 +938,6 @@ impl LaneIteration {
                 lockstep.converged[l] = Converged {
                     iterations: iteration,
                     forces: [wheel(&forces, 0), wheel(&forces, 1)],
-                    slopes: [wheel(&slopes, 0), wheel(&slopes, 1)],
-                    correction: [corrections[0][l], corrections[1][l]],
                 };
                 lockstep.status[l] = Status::Converged;
             }
@@ -1002,22 +990,26 @@ impl LaneIteration {
     }
 }
 
-/// The lanes of the left and right wheels' three creep quantities (F_x, F_y, M_z or their
-/// derivatives), by wheel, quantity and lane. Written out: as nested `map`s the compiler
-/// leaves them as calls.
+/// [`linearised`] in lanes: the left and right wheels' creep forces (F_x, F_y, M_z) moved
+/// along their derivatives `slopes` by each wheel's `correction`, by wheel, quantity and lane.
+/// Loops, not nested `map`s, which the compiler leaves as calls.
 #[cfg(target_arch = "x86_64")]
 #[inline]
 #[target_feature(enable = "avx2,fma")]
-fn by_wheel(values: &[[F64x4; 3]; 2]) -> [[[f64; LOCKSTEP]; 3]; 2] {
-    let [left, right] = values;
-    [
-        [left[0].to_array(), left[1].to_array(), left[2].to_array()],
-        [
-            right[0].to_array(),
-            right[1].to_array(),
-            right[2].to_array(),
-        ],
-    ]
+fn linearised_by_wheel(
+    forces: &[[F64x4; 3]; 2],
+    slopes: &[[F64x4; 3]; 2],
+    correction: &[F64x4; 2],
+) -> [[[f64; LOCKSTEP]; 3]; 2] {
+    let mut lanes = [[[0.0; LOCKSTEP]; 3]; 2];
+    for (((wheel, forces), slopes), &correction) in
+        lanes.iter_mut().zip(forces).zip(slopes).zip(correction)
+    {
+        for ((quantity, &force), &slope) in wheel.iter_mut().zip(forces).zip(slopes) {
+            *quantity = force.add(slope.mul(correction)).to_array();
+        }
+    }
+    lanes
 }
 
 /// [`next_cube_root`] in lanes: the first-order update where it applies, elsewhere (in the
