@@ -2,10 +2,13 @@
 //! held over the integration ([`HeldInputs`], the paper's Eqs. (A1)–(A9) at constant speed and
 //! wind), and their Jacobian at a state ([`linearised_matrix`]), the linearisation of the
 //! eigenvalue analysis (paper §1). Below the simulation and the analysis, which both use it.
+//! The integrations start each evaluation's normal-force iteration where the previous one
+//! ended ([`NormalForceStart`]); the Jacobian starts every evaluation from the static load, so
+//! that its finite differences see a function of the state alone.
 
 use crate::solve::linear::jacobian;
 use crate::solve::OdeSystem;
-use crate::vehicle::model::{InputRates, Inputs, ModelFailure, VehicleModel};
+use crate::vehicle::model::{InputRates, Inputs, ModelFailure, NormalForceStart, VehicleModel};
 use crate::vehicle::state::{State, DYNAMIC_STATE_COUNT, STATE_COUNT};
 use nalgebra::DMatrix;
 
@@ -19,10 +22,17 @@ pub struct HeldInputs<'a> {
 
 impl OdeSystem<STATE_COUNT> for HeldInputs<'_> {
     type Error = ModelFailure;
+    type Start = NormalForceStart;
 
     #[inline]
-    fn derivatives(&self, t: f64, x: &State, dx: &mut State) -> Result<(), ModelFailure> {
-        self.model.derivatives(t, x, &self.inputs, dx)
+    fn derivatives(
+        &self,
+        t: f64,
+        x: &State,
+        start: &mut NormalForceStart,
+        dx: &mut State,
+    ) -> Result<(), ModelFailure> {
+        self.model.derivatives_from(t, x, &self.inputs, start, dx)
     }
 }
 
@@ -41,11 +51,18 @@ pub struct RampedInputs<'a> {
 
 impl OdeSystem<STATE_COUNT> for RampedInputs<'_> {
     type Error = ModelFailure;
+    type Start = NormalForceStart;
 
     #[inline]
-    fn derivatives(&self, t: f64, x: &State, dx: &mut State) -> Result<(), ModelFailure> {
+    fn derivatives(
+        &self,
+        t: f64,
+        x: &State,
+        start: &mut NormalForceStart,
+        dx: &mut State,
+    ) -> Result<(), ModelFailure> {
         let inputs = self.rates.inputs_after(&self.inputs, t - self.start);
-        self.model.derivatives(t, x, &inputs, dx)
+        self.model.derivatives_from(t, x, &inputs, start, dx)
     }
 }
 

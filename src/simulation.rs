@@ -7,7 +7,7 @@ use crate::motion::{linearised_matrix, HeldInputs, RampedInputs};
 use crate::parameter_table::{out_of_range_message, Range, Unit};
 use crate::solve::dopri::{self, Controller, Tolerances};
 use crate::solve::{rk4, IntegrationError};
-use crate::vehicle::model::{InputRates, Inputs, ModelFailure, VehicleModel};
+use crate::vehicle::model::{InputRates, Inputs, ModelFailure, NormalForceStart, VehicleModel};
 use crate::vehicle::state::State;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -171,6 +171,9 @@ pub struct Simulation {
     state: State,
     time: f64,
     controller: Controller,
+    /// Where the next evaluation's normal-force iterations start: the last accepted
+    /// evaluation's iterates.
+    normal_force_start: NormalForceStart,
     inputs: Inputs,
     /// How the inputs change over the next advance (zero: held).
     rates: InputRates,
@@ -195,6 +198,7 @@ impl Simulation {
             state,
             time,
             controller: Controller::default(),
+            normal_force_start: NormalForceStart::default(),
             inputs,
             rates: InputRates::default(),
             reference: state,
@@ -242,11 +246,25 @@ impl Simulation {
         self.controller
     }
 
-    /// Replaces the evolving part: state, time and controller memory (restoring a saved state).
-    pub fn restore(&mut self, state: State, time: f64, controller: Controller) {
+    /// Where the next evaluation's normal-force iterations start (part of the state for exact
+    /// continuation; at creation, the static load).
+    pub fn normal_force_start(&self) -> NormalForceStart {
+        self.normal_force_start
+    }
+
+    /// Replaces the evolving part: state, time, controller memory and the start of the
+    /// normal-force iterations (restoring a saved state).
+    pub fn restore(
+        &mut self,
+        state: State,
+        time: f64,
+        controller: Controller,
+        normal_force_start: NormalForceStart,
+    ) {
         self.state = state;
         self.time = time;
         self.controller = controller;
+        self.normal_force_start = normal_force_start;
     }
 
     /// Integrates to exactly `end` with the inputs held, or moving at their rates from the
@@ -282,11 +300,13 @@ impl Simulation {
         system: &impl crate::solve::OdeSystem<
             { crate::vehicle::state::STATE_COUNT },
             Error = ModelFailure,
+            Start = NormalForceStart,
         >,
         end: f64,
         observe: impl FnMut(f64, &State),
     ) -> Result<(), SimulationFailure> {
         let mut state = self.state;
+        let mut start = self.normal_force_start;
         let mut last_time = self.time;
         let mut observe = observe;
         let mut track = |t: f64, x: &State| {
@@ -294,13 +314,14 @@ impl Simulation {
             observe(t, x);
         };
         let result = match self.integrator {
-            Integrator::Rk4 { step } => {
-                rk4::integrate(system, self.time, &mut state, end, step, &mut track)
-            }
+            Integrator::Rk4 { step } => rk4::integrate(
+                system, self.time, &mut state, end, step, &mut start, &mut track,
+            ),
             Integrator::DormandPrince { tolerances } => dopri::integrate(
                 system,
                 &tolerances,
                 &mut self.controller,
+                &mut start,
                 &mut state,
                 self.time..end,
                 MAX_STEPS_PER_ADVANCE,
@@ -309,6 +330,7 @@ impl Simulation {
             .map(|_| ()),
         };
         self.state = state;
+        self.normal_force_start = start;
         self.time = last_time;
         result.map_err(|error| self.diagnose(SimulationFailure::from(error)))
     }

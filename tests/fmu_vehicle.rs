@@ -690,7 +690,12 @@ fn the_integrator_is_tunable_between_steps_and_every_other_parameter_is_fixed() 
         inputs,
     )
     .unwrap();
-    retuned.restore(*native.state(), native.time(), native.controller());
+    retuned.restore(
+        *native.state(),
+        native.time(),
+        native.controller(),
+        native.normal_force_start(),
+    );
     let mut unchanged_time = time;
     for _ in 0..steps {
         advance(&mut retuned, &mut time);
@@ -1118,6 +1123,36 @@ fn a_crafted_state_with_a_nan_speed_and_a_valid_checksum_is_refused() {
     instance.step(1e-3, speed, 0.0);
     assert!(instance.states().iter().all(|v| v.is_finite()));
     assert_ne!(instance.states(), before, "the instance went on");
+}
+
+/// The serialised state ends with where the normal-force iterations start (N^{1/3} of each
+/// wheel's load, about 38 for the static 55 kN); a NaN there, under a valid checksum, is
+/// refused with what is wrong.
+#[test]
+fn a_crafted_state_with_a_nan_normal_force_start_is_refused() {
+    let instance = Fmu::new();
+    instance.set_boolean("start_from_quasi_static", false);
+    let mut instance = instance.initialized();
+    instance.step(1e-3, 70.0, 0.0);
+    let state = instance.get_state();
+    let mut bytes = instance.serialize(state);
+    instance.free_state(state);
+    let offset = bytes.len() - 8;
+    let last = f64::from_le_bytes(bytes[offset..].try_into().unwrap());
+    assert!((30.0..45.0).contains(&last), "the state ends with {last}");
+    bytes[offset..].copy_from_slice(&f64::NAN.to_bits().to_le_bytes());
+    let checksum = crc32fast::hash(&bytes[32..]);
+    bytes[28..32].copy_from_slice(&checksum.to_le_bytes());
+    let (status, restored) = instance.deserialize(&bytes);
+    assert_eq!(status, Fmi2Status::Error);
+    assert!(restored.is_null());
+    let message = instance.last_message();
+    assert!(
+        message.contains("normal-force iterations") && message.contains("must be finite"),
+        "{message}"
+    );
+    instance.step(1e-3, 70.0, 0.0);
+    assert!(instance.states().iter().all(|v| v.is_finite()));
 }
 
 #[test]

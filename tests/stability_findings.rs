@@ -210,12 +210,13 @@ fn a_centripetal_wind_raises_the_critical_speeds_more_at_10_7_than_at_5_4_m_per_
 }
 
 /// The lateral motion of wheelset 1 at `speed` on the settled limit cycle that starts from
-/// `start`: 20 s to settle, then 2¹³ samples at 1 kHz.
+/// `start`: 20 s to settle, then 2¹³ samples at 1 kHz; `None` if the motion fails on the way
+/// (a flange climb: the cycle does not hold).
 fn limit_cycle_signal(
     case: &StabilityCase,
     speed: f64,
     start: &railhunt::vehicle::state::State,
-) -> Vec<f64> {
+) -> Option<Vec<f64>> {
     let model = Arc::new(
         case.configuration
             .build_model(&current_directory())
@@ -229,16 +230,24 @@ fn limit_cycle_signal(
         criteria: &criteria,
     };
     let (warm, failure) = record_history(&setup, speed, start, 20.0).expect("valid settings");
-    assert!(failure.is_none(), "{failure:?}");
+    if let Some(failure) = failure {
+        eprintln!("{:.2} km/h: {failure}", speed / KMH);
+        return None;
+    }
     let settled = *warm.states.last().expect("samples");
     let (history, failure) =
         record_history(&setup, speed, &settled, 8.191).expect("valid settings");
-    assert!(failure.is_none(), "{failure:?}");
-    history
-        .states
-        .iter()
-        .map(|x| x[index::WHEELSET_Y[0]])
-        .collect()
+    if let Some(failure) = failure {
+        eprintln!("{:.2} km/h: {failure}", speed / KMH);
+        return None;
+    }
+    Some(
+        history
+            .states
+            .iter()
+            .map(|x| x[index::WHEELSET_Y[0]])
+            .collect(),
+    )
 }
 
 /// Amplitudes of the harmonics 1–4 relative to the fundamental.
@@ -269,11 +278,10 @@ fn even_harmonics_are_absent_on_straight_track_and_present_on_the_curve_and_with
         .path
         .largest_oscillation()
         .expect("a limit cycle on straight track");
-    let relative = relative_harmonics(&limit_cycle_signal(
-        &straight,
-        cycle.speed,
-        &cycle.end_state,
-    ));
+    let relative = relative_harmonics(
+        &limit_cycle_signal(&straight, cycle.speed, &cycle.end_state)
+            .expect("the straight track's cycle holds"),
+    );
     eprintln!(
         "straight, {:.0} km/h: harmonics relative to f0 {relative:?}",
         cycle.speed / KMH
@@ -285,11 +293,10 @@ fn even_harmonics_are_absent_on_straight_track_and_present_on_the_curve_and_with
         .path
         .largest_oscillation()
         .expect("a limit cycle on the curve");
-    let relative = relative_harmonics(&limit_cycle_signal(
-        &curve.case,
-        cycle.speed,
-        &cycle.end_state,
-    ));
+    let relative = relative_harmonics(
+        &limit_cycle_signal(&curve.case, cycle.speed, &cycle.end_state)
+            .expect("the curve's cycle holds"),
+    );
     eprintln!(
         "curve, {:.0} km/h: harmonics relative to f0 {relative:?}",
         cycle.speed / KMH
@@ -298,17 +305,32 @@ fn even_harmonics_are_absent_on_straight_track_and_present_on_the_curve_and_with
 
     // Straight track with the 10.7 m/s centrifugal wind: the side force makes the motion
     // asymmetric, as the cant deficiency does on the curve.
-    // Its finite cycles (830–890 km/h, 1.7–2.2 mm) are flange-contact motions close to flange
-    // climb, the states on which the normal-force iteration once stalled above its tolerance
-    // (issue 18; this path now reaches them). Continued for 60 s (`railhunt limit-cycle --pair
-    // S1002-UIC60-1in40 --case straight-crosswind-10.7 --speed 890 --duration 60`) the cycles at
-    // 850–890 km/h hold; the one at 830 km/h climbs the flange after 8 s.
-    // The middle of the stretch is taken, as `railhunt spectrum --speed 850` does.
-    let cycle = windy_result
+    // Its finite cycles (from 825 km/h up, about 2 mm) are flange-contact motions at the
+    // edge of flange climb, the states on which the normal-force iteration once stalled above
+    // its tolerance (issue 18; this path now reaches them). Which of them hold is decided at
+    // round-off: before the normal-force iteration started from the previous evaluation's
+    // forces, the path's cycles at 830–890 km/h held for 60 s (`railhunt limit-cycle --pair
+    // S1002-UIC60-1in40 --case straight-crosswind-10.7 --speed 890 --duration 60`); since, the
+    // path climbs the flange at 840 km/h, and its 830 km/h cycle does within the 28 s of the
+    // record. So the record is taken on the cycle nearest 850 km/h (the middle of the stretch,
+    // as `railhunt spectrum --speed 850` takes) that holds.
+    let mut cycles: Vec<_> = windy_result
         .path
-        .nearest_oscillation(850.0 * KMH)
-        .expect("a limit cycle on straight track with crosswind");
-    let relative = relative_harmonics(&limit_cycle_signal(&windy, cycle.speed, &cycle.end_state));
+        .upward
+        .iter()
+        .chain(windy_result.path.downward_points())
+        .filter(|p| p.motion.is_oscillating() && p.failure.is_none())
+        .collect();
+    cycles.sort_by(|a, b| {
+        (a.speed - 850.0 * KMH)
+            .abs()
+            .total_cmp(&(b.speed - 850.0 * KMH).abs())
+    });
+    let (cycle, signal) = cycles
+        .iter()
+        .find_map(|p| limit_cycle_signal(&windy, p.speed, &p.end_state).map(|s| (p, s)))
+        .expect("a limit cycle on straight track with crosswind that holds");
+    let relative = relative_harmonics(&signal);
     eprintln!(
         "straight with crosswind, {:.0} km/h: harmonics relative to f0 {relative:?}",
         cycle.speed / KMH

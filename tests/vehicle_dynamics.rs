@@ -6,7 +6,7 @@ use railhunt::configuration::{AeroSettings, Configuration};
 use railhunt::contact::pair::current_directory;
 use railhunt::simulation::{Integrator, Simulation, SimulationFailure};
 use railhunt::track::Track;
-use railhunt::vehicle::model::{Inputs, ModelFailure, VehicleModel};
+use railhunt::vehicle::model::{Inputs, ModelFailure, VehicleModel, NORMAL_FORCE_TOLERANCE};
 use railhunt::vehicle::state::{index, mirrored, State, STATE_COUNT};
 use std::sync::Arc;
 
@@ -207,4 +207,53 @@ fn an_rk4_step_outside_the_stability_region_is_diagnosed_as_numerical_instabilit
         .advance_to(5.0, |_, _| {})
         .expect("stable at the named step");
     assert!(stable.state().iter().all(|v| v.is_finite()));
+}
+
+/// Along a motion, the normal-force start that the integration hands on saves Newton
+/// iterations and changes nothing beyond the iteration's tolerance: at each of 500 RK4 steps
+/// on the bench's limit cycle (flange contact on the paper's curve), the wheel forces
+/// evaluated from the simulation's start take fewer than three quarters of the iterations
+/// they take from the static load, and agree with them to twice the tolerance (each is within
+/// it of the converged forces).
+#[test]
+fn the_start_handed_on_saves_iterations_along_the_limit_cycle() {
+    let (model, inputs, cycle) = railhunt::cli::limit_cycle().expect("the bench's limit cycle");
+    let tolerance = NORMAL_FORCE_TOLERANCE * 2.0 * model.static_wheel_load();
+    let mut simulation = Simulation::new(
+        Arc::clone(&model),
+        Integrator::default(),
+        cycle,
+        0.0,
+        inputs,
+    )
+    .unwrap();
+    let (mut from_static, mut handed_on, mut largest) = (0, 0, 0.0f64);
+    let mut flange = false;
+    for step in 1..=500 {
+        let time = step as f64 * 1e-3;
+        simulation.advance_to(time, |_, _| {}).unwrap();
+        let state = simulation.state();
+        let cold = model.diagnostics(time, state, &inputs).unwrap();
+        let warm = model
+            .diagnostics_from(time, state, &inputs, &simulation.normal_force_start())
+            .unwrap();
+        for (cold, warm) in cold.wheelsets.iter().zip(&warm.wheelsets) {
+            from_static += cold.iterations;
+            handed_on += warm.iterations;
+            for (cold, warm) in [(&cold.left, &warm.left), (&cold.right, &warm.right)] {
+                largest =
+                    largest.max((cold.contact.normal_force - warm.contact.normal_force).abs());
+                flange |= cold.contact.contact_angle.abs() > 0.5;
+            }
+        }
+    }
+    assert!(flange, "the cycle never reached the flange");
+    assert!(
+        largest <= 2.0 * tolerance,
+        "normal forces differ by {largest:e} N (tolerance {tolerance:e} N)"
+    );
+    assert!(
+        4 * handed_on < 3 * from_static,
+        "{handed_on} iterations from the start handed on, {from_static} from the static load"
+    );
 }

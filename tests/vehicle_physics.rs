@@ -19,7 +19,7 @@ use railhunt::simulation::{Integrator, Simulation, SimulationFailure};
 use railhunt::solve::dopri::Tolerances;
 use railhunt::solve::{rk4, OdeSystem};
 use railhunt::track::Track;
-use railhunt::vehicle::model::{Inputs, ModelFailure, VehicleModel};
+use railhunt::vehicle::model::{Inputs, ModelFailure, NormalForceStart, VehicleModel};
 use railhunt::vehicle::state::{index, State, STATE_COUNT};
 use railhunt::vehicle::suspension::{coordinate, PairOffsets, COORDINATE_COUNT, PAIR_COUNT};
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -180,9 +180,16 @@ struct HeldWheelsets<'a> {
 
 impl OdeSystem<STATE_COUNT> for HeldWheelsets<'_> {
     type Error = ModelFailure;
+    type Start = NormalForceStart;
 
-    fn derivatives(&self, t: f64, x: &State, dx: &mut State) -> Result<(), ModelFailure> {
-        self.model.derivatives(t, x, &self.inputs, dx)?;
+    fn derivatives(
+        &self,
+        t: f64,
+        x: &State,
+        start: &mut NormalForceStart,
+        dx: &mut State,
+    ) -> Result<(), ModelFailure> {
+        self.model.derivatives_from(t, x, &self.inputs, start, dx)?;
         for position in index::WHEELSET_Y.into_iter().chain(index::WHEELSET_PSI) {
             dx[position] = 0.0;
             dx[index::rate(position)] = 0.0;
@@ -229,7 +236,8 @@ fn the_suspension_alone_never_gains_energy() {
     };
     let mut x = body_disturbance(1.0);
     let mut samples = vec![mechanical_energy(&model, &x)];
-    rk4::integrate(&system, 0.0, &mut x, 5.0, 1e-3, |_, x| {
+    let mut start = NormalForceStart::default();
+    rk4::integrate(&system, 0.0, &mut x, 5.0, 1e-3, &mut start, |_, x| {
         samples.push(mechanical_energy(&model, x))
     })
     .expect("the held vehicle runs");

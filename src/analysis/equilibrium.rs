@@ -8,7 +8,7 @@ use crate::motion::{linearised_matrix, HeldInputs};
 use crate::solve::linear::eigenvalues;
 use crate::solve::newton::{self, NewtonSettings};
 use crate::solve::rk4;
-use crate::vehicle::model::{Inputs, ModelFailure, VehicleModel};
+use crate::vehicle::model::{Inputs, ModelFailure, NormalForceStart, VehicleModel};
 use crate::vehicle::state::{State, DYNAMIC_STATE_COUNT, POSITION_COUNT, STATE_COUNT};
 use nalgebra::Complex;
 use std::fmt;
@@ -140,7 +140,16 @@ fn starting_guess(model: &VehicleModel, crosswind: f64, speed: f64) -> State {
     }
     let system = HeldInputs { model, inputs };
     let mut settled = zero;
-    match rk4::integrate(&system, 0.0, &mut settled, SETTLING_TIME, 1e-3, |_, _| {}) {
+    let mut start = NormalForceStart::default();
+    match rk4::integrate(
+        &system,
+        0.0,
+        &mut settled,
+        SETTLING_TIME,
+        1e-3,
+        &mut start,
+        |_, _| {},
+    ) {
         Ok(()) => {
             settled[DYNAMIC_STATE_COUNT] = 0.0;
             settled

@@ -53,7 +53,8 @@
 //!   only the parameters and the 53 states. The serialised form (after the layer's header) is a
 //!   version byte, every input and parameter in the order of the variable list
 //!   ([`variables::LOCATIONS`], so none can be left out), and if initialized the state,
-//!   the time and the adaptive controller's memory; deserialising rebuilds the model if its
+//!   the time, the adaptive controller's memory and where the normal-force iterations start
+//!   (`NormalForceStart`, so that a restored state continues bit for bit); deserialising rebuilds the model if its
 //!   parameters differ from the instance's. A state whose parameters or inputs a set call would
 //!   refuse (not finite, outside min/max), or whose states are not finite, is refused.
 //! - **Profile files** that are not profiles are reported by file, line and fault; nothing of
@@ -79,7 +80,9 @@ use crate::irregularity::RailDisplacements;
 use crate::simulation::{Integrator, Simulation, SimulationFailure};
 use crate::solve::dopri::Controller;
 use crate::text_file::with_generated_section;
-use crate::vehicle::model::{Diagnostics, InputRates, Inputs, VehicleModel, WheelDiagnostics};
+use crate::vehicle::model::{
+    Diagnostics, InputRates, Inputs, NormalForceStart, VehicleModel, WheelDiagnostics,
+};
 use crate::vehicle::safety::EdgeWatch;
 use crate::vehicle::state::{State, STATE_COUNT, STATE_TABLE};
 
@@ -173,10 +176,12 @@ pub fn with_interface_table(readme: &str) -> Result<String, String> {
     )
 }
 
-/// Format version of the model part of a serialised FMU state: 3 since the track inputs are
-/// part of [`LOCATIONS`] and every input is written with its derivative; 2 wrote the inputs and parameters in the order of the list without
+/// Format version of the model part of a serialised FMU state: 5 since the start of the
+/// normal-force iterations follows the controller's memory (4 ended with the controller); 3
+/// since the track inputs are part of [`LOCATIONS`] and every input is written with its
+/// derivative; 2 wrote the inputs and parameters in the order of the list without
 /// them (version 1 wrote the parameters, then the inputs).
-const STATE_VERSION: u8 = 4;
+const STATE_VERSION: u8 = 5;
 
 /// Log category of the initialization report.
 const LOG_INITIALIZATION: &str = "logInitialization";
@@ -431,7 +436,12 @@ impl VehicleFmu {
             return Ok(());
         };
         let current = &run.simulation;
-        let (state, time, controller) = (*current.state(), current.time(), current.controller());
+        let (state, time, controller, start) = (
+            *current.state(),
+            current.time(),
+            current.controller(),
+            current.normal_force_start(),
+        );
         let mut retuned = Simulation::new(
             Arc::clone(&built.model),
             self.parameters.integrator.integrator(),
@@ -440,7 +450,7 @@ impl VehicleFmu {
             current.inputs(),
         )
         .map_err(|failure| failure.to_string())?;
-        retuned.restore(state, time, controller);
+        retuned.restore(state, time, controller, start);
         run.simulation = retuned;
         Ok(())
     }
@@ -842,8 +852,12 @@ impl CoSimModel for VehicleFmu {
         simulation.set_inputs(inputs);
         simulation.set_input_rates(rates);
         if simulation.time() != current_time {
-            let (state, controller) = (*simulation.state(), simulation.controller());
-            simulation.restore(state, current_time, controller);
+            let (state, controller, start) = (
+                *simulation.state(),
+                simulation.controller(),
+                simulation.normal_force_start(),
+            );
+            simulation.restore(state, current_time, controller, start);
         }
         let before = simulation.time();
         if let Some(Ok(diagnostics)) = run.diagnostics.get() {
@@ -922,6 +936,8 @@ impl CoSimModel for VehicleFmu {
                 let controller = simulation.controller();
                 out.put_f64(controller.next_step);
                 out.put_f64(controller.previous_error);
+                let start = simulation.normal_force_start().cube_roots;
+                out.put_f64_slice(start.as_flattened());
             }
         }
     }
@@ -979,6 +995,17 @@ impl CoSimModel for VehicleFmu {
             next_step: input.get_f64()?,
             previous_error: input.get_f64()?,
         };
+        let mut start = NormalForceStart::default();
+        start
+            .cube_roots
+            .as_flattened_mut()
+            .copy_from_slice(&input.get_f64_array(8)?);
+        if let Some(value) = start.cube_roots.iter().flatten().find(|v| !v.is_finite()) {
+            return Err(ModelError::new(format!(
+                "serialised state refused: a start of the normal-force iterations is {value}; \
+                 it must be finite (N^(1/3))"
+            )));
+        }
         if let Some(k) = state.iter().position(|value| !value.is_finite()) {
             return Err(ModelError::new(format!(
                 "serialised state refused: the state {} = {} is not finite",
@@ -1006,7 +1033,7 @@ impl CoSimModel for VehicleFmu {
         let mut simulation =
             Simulation::new(model, configuration.integrator, state, time, self.inputs())
                 .map_err(|failure| ModelError::new(failure.to_string()))?;
-        simulation.restore(state, time, controller);
+        simulation.restore(state, time, controller, start);
         self.run = Some(Run {
             simulation,
             diagnostics: OnceCell::new(),

@@ -177,12 +177,18 @@ pub struct Statistics {
 }
 
 /// Integrates `x` over `span` (from its start to exactly its end) in at most `max_steps` steps
-/// (accepted and rejected), calling `observe(t, x)` after every accepted step. On failure `x`
-/// holds the state of the last accepted step.
+/// (accepted and rejected), calling `observe(t, x)` after every accepted step. The system's
+/// inner iteration starts from `start`, which each evaluation hands to the next; a rejected
+/// step's evaluations are discarded with it. On failure `x` holds the state of the last
+/// accepted step and `start` the start that step left.
+// The system and its settings, the two memories a continuation carries (the controller's and
+// the system's start), the state, the span, the budget and the observer: each is needed.
+#[allow(clippy::too_many_arguments)]
 pub fn integrate<S: OdeSystem<N>, const N: usize>(
     system: &S,
     tolerances: &Tolerances,
     controller: &mut Controller,
+    start: &mut S::Start,
     x: &mut [f64; N],
     span: std::ops::Range<f64>,
     max_steps: u64,
@@ -202,7 +208,7 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     // The stage derivatives, kept over the steps: k[0] is the derivative at (t, x), carried
     // over from the last stage of the previous accepted step (first same as last).
     let mut k = [[0.0; N]; 7];
-    evaluate(system, t, x, &mut k[0])?;
+    evaluate(system, t, x, start, &mut k[0])?;
     let mut h = if controller.next_step > 0.0 {
         controller.next_step
     } else {
@@ -219,10 +225,12 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
         h = h.clamp(tolerances.min_step, tolerances.max_step);
         let last = t + h >= t1 - 1e-12 * t1.abs().max(1.0);
         let step = if last { t1 - t } else { h };
+        let mut carried = *start;
         evaluate(
             system,
             t + C[1] * step,
             &combine(x, step, &[(A2[0], &k[0])]),
+            &mut carried,
             &mut k[1],
         )?;
         let stage = |k: &[[f64; N]; 7], a: &[f64]| {
@@ -237,15 +245,15 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
             out
         };
         let s3 = stage(&k, &A3);
-        evaluate(system, t + C[2] * step, &s3, &mut k[2])?;
+        evaluate(system, t + C[2] * step, &s3, &mut carried, &mut k[2])?;
         let s4 = stage(&k, &A4);
-        evaluate(system, t + C[3] * step, &s4, &mut k[3])?;
+        evaluate(system, t + C[3] * step, &s4, &mut carried, &mut k[3])?;
         let s5 = stage(&k, &A5);
-        evaluate(system, t + C[4] * step, &s5, &mut k[4])?;
+        evaluate(system, t + C[4] * step, &s5, &mut carried, &mut k[4])?;
         let s6 = stage(&k, &A6);
-        evaluate(system, t + C[5] * step, &s6, &mut k[5])?;
+        evaluate(system, t + C[5] * step, &s6, &mut carried, &mut k[5])?;
         let next = stage(&k, &B);
-        evaluate(system, t + step, &next, &mut k[6])?;
+        evaluate(system, t + step, &next, &mut carried, &mut k[6])?;
         let mut sum = 0.0;
         for i in 0..N {
             let mut e = 0.0;
@@ -266,6 +274,7 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
             controller.previous_error = error.max(1e-4);
             t = if last { t1 } else { t + step };
             *x = next;
+            *start = carried;
             k[0] = k[6];
             stats.accepted += 1;
             observe(t, x);
@@ -305,7 +314,7 @@ fn initial_step<const N: usize>(tolerances: &Tolerances, x: &[f64; N], dx: &[f64
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solve::test_systems::Oscillator;
+    use crate::solve::test_systems::{CountingDecay, Oscillator};
 
     fn solve(tolerance: f64) -> (f64, Statistics) {
         let tolerances = Tolerances {
@@ -321,6 +330,7 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut controller,
+            &mut (),
             &mut x,
             0.0..end,
             u64::MAX,
@@ -351,6 +361,7 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c1,
+            &mut (),
             &mut one,
             0.0..2.0,
             u64::MAX,
@@ -364,6 +375,7 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c1,
+            &mut (),
             &mut one,
             2.0..3.0,
             u64::MAX,
@@ -375,6 +387,7 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c2,
+            &mut (),
             &mut two,
             2.0..3.0,
             u64::MAX,
@@ -385,6 +398,58 @@ mod tests {
             one, two,
             "same state and controller give the same continuation"
         );
+    }
+
+    /// Every evaluation of an accepted step hands the start on (seven for the first step, six
+    /// for each further one, the seventh reused); a rejected step's evaluations are discarded,
+    /// and so are those of the step that fails.
+    #[test]
+    fn the_start_passes_through_the_accepted_steps_only() {
+        let tolerances = Tolerances {
+            relative: 1e-8,
+            absolute: 1e-8,
+            max_step: 1.0,
+            ..Tolerances::default()
+        };
+        // A first step of 1 s is far too long for the tolerance: rejected.
+        let too_long = Controller {
+            next_step: 1.0,
+            ..Controller::default()
+        };
+        let (mut x, mut evaluations, mut controller) = ([1.0], 0, too_long);
+        let system = CountingDecay {
+            fails_from: f64::INFINITY,
+        };
+        let stats = integrate(
+            &system,
+            &tolerances,
+            &mut controller,
+            &mut evaluations,
+            &mut x,
+            0.0..5.0,
+            u64::MAX,
+            |_, _| {},
+        )
+        .unwrap();
+        assert!(stats.rejected > 0, "{stats:?}");
+        assert_eq!(evaluations, 1 + 6 * stats.accepted);
+        let (mut x, mut evaluations, mut controller) = ([1.0], 0, too_long);
+        let mut accepted = 0;
+        let result = integrate(
+            &CountingDecay { fails_from: 2.5 },
+            &tolerances,
+            &mut controller,
+            &mut evaluations,
+            &mut x,
+            0.0..5.0,
+            u64::MAX,
+            |_, _| accepted += 1,
+        );
+        assert!(
+            matches!(result, Err(IntegrationError::System { .. })),
+            "{result:?}"
+        );
+        assert_eq!(evaluations, 1 + 6 * accepted);
     }
 
     #[test]
@@ -399,6 +464,7 @@ mod tests {
             &Oscillator,
             &bad,
             &mut c,
+            &mut (),
             &mut x,
             0.0..1.0,
             u64::MAX,
@@ -416,6 +482,7 @@ mod tests {
             &Oscillator,
             &tolerances,
             &mut c,
+            &mut (),
             &mut x,
             0.0..100.0,
             10,

@@ -20,8 +20,40 @@ pub(crate) mod test_systems {
 
     impl OdeSystem<2> for Oscillator {
         type Error = ();
-        fn derivatives(&self, _t: f64, x: &[f64; 2], d: &mut [f64; 2]) -> Result<(), ()> {
+        type Start = ();
+        fn derivatives(
+            &self,
+            _t: f64,
+            x: &[f64; 2],
+            _start: &mut (),
+            d: &mut [f64; 2],
+        ) -> Result<(), ()> {
             *d = [x[1], -x[0]];
+            Ok(())
+        }
+    }
+
+    /// ẋ = −x, whose start counts the evaluations that succeeded; an evaluation at
+    /// t ≥ `fails_from` fails.
+    pub(crate) struct CountingDecay {
+        pub(crate) fails_from: f64,
+    }
+
+    impl OdeSystem<1> for CountingDecay {
+        type Error = ();
+        type Start = u64;
+        fn derivatives(
+            &self,
+            t: f64,
+            x: &[f64; 1],
+            evaluations: &mut u64,
+            d: &mut [f64; 1],
+        ) -> Result<(), ()> {
+            if t >= self.fails_from {
+                return Err(());
+            }
+            *evaluations += 1;
+            *d = [-x[0]];
             Ok(())
         }
     }
@@ -29,15 +61,29 @@ pub(crate) mod test_systems {
 
 /// A first-order system `ẋ = f(t, x)` of dimension `N` whose evaluation may fail (for the
 /// vehicle: a wheelset leaving the contact table).
+///
+/// An evaluation may solve an inner iteration (the vehicle's normal forces) whose result is
+/// fixed by (t, x) to within that iteration's tolerance; its start is an explicit argument,
+/// [`OdeSystem::Start`], which the integrators hand from one evaluation to the next, so that
+/// the evaluation stays a pure function of its arguments and an integration a pure function
+/// of its initial state and start.
 pub trait OdeSystem<const N: usize> {
     /// The failure of one evaluation.
     type Error;
 
-    /// Writes `f(t, x)` into `derivative`.
+    /// The start of the evaluation's inner iteration, as one evaluation leaves it for the
+    /// next; `Default` is the start of a system evaluated for the first time, `()` for a
+    /// system without an inner iteration.
+    type Start: Copy + Default;
+
+    /// Writes `f(t, x)` into `derivative`, with the inner iteration started from `start`; on
+    /// success `start` becomes the start for the next evaluation (on failure it is left as
+    /// it was).
     fn derivatives(
         &self,
         t: f64,
         x: &[f64; N],
+        start: &mut Self::Start,
         derivative: &mut [f64; N],
     ) -> Result<(), Self::Error>;
 }
@@ -99,16 +145,17 @@ impl<E: std::fmt::Display> std::fmt::Display for IntegrationError<E> {
 
 impl<E: std::fmt::Debug + std::fmt::Display> std::error::Error for IntegrationError<E> {}
 
-/// Evaluates the system and checks that the derivative is finite.
+/// Evaluates the system from `start` and checks that the derivative is finite.
 #[inline]
 pub(crate) fn evaluate<S: OdeSystem<N>, const N: usize>(
     system: &S,
     t: f64,
     x: &[f64; N],
+    start: &mut S::Start,
     out: &mut [f64; N],
 ) -> Result<(), IntegrationError<S::Error>> {
     system
-        .derivatives(t, x, out)
+        .derivatives(t, x, start, out)
         .map_err(|error| IntegrationError::System { time: t, error })?;
     if all_finite(out) {
         Ok(())

@@ -4,38 +4,51 @@
 use super::{all_finite, combine, evaluate, IntegrationError, OdeSystem};
 use nalgebra::Complex;
 
-/// One classical Runge–Kutta step of size `h` from `(t, x)`.
+/// One classical Runge–Kutta step of size `h` from `(t, x)`, the system's inner iteration
+/// started from `start` and handed from stage to stage; `start` is updated only if the step
+/// succeeds.
 #[inline]
 pub fn step<S: OdeSystem<N>, const N: usize>(
     system: &S,
     t: f64,
     x: &[f64; N],
     h: f64,
+    start: &mut S::Start,
 ) -> Result<[f64; N], IntegrationError<S::Error>> {
     let mut k1 = [0.0; N];
     let mut k2 = [0.0; N];
     let mut k3 = [0.0; N];
     let mut k4 = [0.0; N];
-    evaluate(system, t, x, &mut k1)?;
+    let mut carried = *start;
+    evaluate(system, t, x, &mut carried, &mut k1)?;
     evaluate(
         system,
         t + 0.5 * h,
         &combine(x, 0.5 * h, &[(1.0, &k1)]),
+        &mut carried,
         &mut k2,
     )?;
     evaluate(
         system,
         t + 0.5 * h,
         &combine(x, 0.5 * h, &[(1.0, &k2)]),
+        &mut carried,
         &mut k3,
     )?;
-    evaluate(system, t + h, &combine(x, h, &[(1.0, &k3)]), &mut k4)?;
+    evaluate(
+        system,
+        t + h,
+        &combine(x, h, &[(1.0, &k3)]),
+        &mut carried,
+        &mut k4,
+    )?;
     let next = combine(
         x,
         h / 6.0,
         &[(1.0, &k1), (2.0, &k2), (2.0, &k3), (1.0, &k4)],
     );
     if all_finite(&next) {
+        *start = carried;
         Ok(next)
     } else {
         Err(IntegrationError::NotFinite { time: t + h })
@@ -43,14 +56,17 @@ pub fn step<S: OdeSystem<N>, const N: usize>(
 }
 
 /// Integrates from `t0` to exactly `t1` with steps of `h`; the last step is shortened so that
-/// it lands on `t1` (steps within 1e-9·h of a whole number of steps are not split). Calls
-/// `observe(t, x)` after every step. On failure `x` holds the last completed step.
+/// it lands on `t1` (steps within 1e-9·h of a whole number of steps are not split). The
+/// system's inner iteration starts from `start`, which each evaluation hands to the next.
+/// Calls `observe(t, x)` after every step. On failure `x` holds the last completed step and
+/// `start` the start that step left.
 pub fn integrate<S: OdeSystem<N>, const N: usize>(
     system: &S,
     t0: f64,
     x: &mut [f64; N],
     t1: f64,
     h: f64,
+    start: &mut S::Start,
     mut observe: impl FnMut(f64, &[f64; N]),
 ) -> Result<(), IntegrationError<S::Error>> {
     if !(h.is_finite() && h > 0.0) {
@@ -67,7 +83,7 @@ pub fn integrate<S: OdeSystem<N>, const N: usize>(
     let mut t = t0;
     for k in 1..=steps {
         let target = if k == steps { t1 } else { t0 + k as f64 * h };
-        *x = step(system, t, x, target - t)?;
+        *x = step(system, t, x, target - t, start)?;
         t = target;
         observe(t, x);
     }
@@ -122,12 +138,12 @@ pub fn instability(eigenvalues: &[Complex<f64>], h: f64) -> Option<Instability> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::solve::test_systems::Oscillator;
+    use crate::solve::test_systems::{CountingDecay, Oscillator};
 
     fn error_at_one_period(h: f64) -> f64 {
         let mut x = [1.0, 0.0];
         let period = 2.0 * std::f64::consts::PI;
-        integrate(&Oscillator, 0.0, &mut x, period, h, |_, _| {}).unwrap();
+        integrate(&Oscillator, 0.0, &mut x, period, h, &mut (), |_, _| {}).unwrap();
         ((x[0] - 1.0).powi(2) + x[1].powi(2)).sqrt()
     }
 
@@ -141,7 +157,7 @@ mod tests {
     fn lands_exactly_on_the_end_time() {
         let mut times = Vec::new();
         let mut x = [1.0, 0.0];
-        integrate(&Oscillator, 0.0, &mut x, 0.0105, 0.001, |t, _| {
+        integrate(&Oscillator, 0.0, &mut x, 0.0105, 0.001, &mut (), |t, _| {
             times.push(t)
         })
         .unwrap();
@@ -149,7 +165,10 @@ mod tests {
         assert_eq!(*times.last().unwrap(), 0.0105);
         let mut x = [1.0, 0.0];
         let mut count = 0;
-        integrate(&Oscillator, 0.0, &mut x, 0.01, 0.001, |_, _| count += 1).unwrap();
+        integrate(&Oscillator, 0.0, &mut x, 0.01, 0.001, &mut (), |_, _| {
+            count += 1
+        })
+        .unwrap();
         assert_eq!(
             count, 10,
             "a whole number of steps is not split by round-off"
@@ -159,9 +178,9 @@ mod tests {
     #[test]
     fn rejects_bad_settings() {
         let mut x = [1.0, 0.0];
-        assert!(integrate(&Oscillator, 0.0, &mut x, 1.0, 0.0, |_, _| {}).is_err());
-        assert!(integrate(&Oscillator, 1.0, &mut x, 0.0, 0.1, |_, _| {}).is_err());
-        assert!(integrate(&Oscillator, 0.0, &mut x, 1.0, f64::NAN, |_, _| {}).is_err());
+        assert!(integrate(&Oscillator, 0.0, &mut x, 1.0, 0.0, &mut (), |_, _| {}).is_err());
+        assert!(integrate(&Oscillator, 1.0, &mut x, 0.0, 0.1, &mut (), |_, _| {}).is_err());
+        assert!(integrate(&Oscillator, 0.0, &mut x, 1.0, f64::NAN, &mut (), |_, _| {}).is_err());
     }
 
     #[test]
@@ -182,12 +201,41 @@ mod tests {
         );
     }
 
+    /// Each stage hands the start to the next, and a failed step leaves the start of the last
+    /// completed one: four evaluations a step.
+    #[test]
+    fn the_start_passes_through_every_stage_and_stays_with_the_last_completed_step() {
+        let mut x = [1.0];
+        let mut evaluations = 0;
+        let system = CountingDecay {
+            fails_from: f64::INFINITY,
+        };
+        integrate(&system, 0.0, &mut x, 1.0, 0.1, &mut evaluations, |_, _| {}).unwrap();
+        assert_eq!(evaluations, 40);
+        // The fifth step's last stage, at t = 0.5, fails: four steps completed.
+        let (mut x, mut evaluations) = ([1.0], 0);
+        let system = CountingDecay { fails_from: 0.5 };
+        let result = integrate(&system, 0.0, &mut x, 1.0, 0.1, &mut evaluations, |_, _| {});
+        assert!(
+            matches!(result, Err(IntegrationError::System { .. })),
+            "{result:?}"
+        );
+        assert_eq!(evaluations, 16);
+    }
+
     /// A system whose derivative becomes NaN at t ≥ 0.5.
     struct BreaksDown;
 
     impl OdeSystem<2> for BreaksDown {
         type Error = ();
-        fn derivatives(&self, t: f64, _x: &[f64; 2], d: &mut [f64; 2]) -> Result<(), ()> {
+        type Start = ();
+        fn derivatives(
+            &self,
+            t: f64,
+            _x: &[f64; 2],
+            _start: &mut (),
+            d: &mut [f64; 2],
+        ) -> Result<(), ()> {
             *d = [1.0, if t >= 0.5 { f64::NAN } else { 0.0 }];
             Ok(())
         }
@@ -198,7 +246,7 @@ mod tests {
     #[test]
     fn a_non_finite_derivative_stops_the_integration() {
         let mut x = [0.0, 0.0];
-        let result = integrate(&BreaksDown, 0.0, &mut x, 1.0, 0.1, |_, _| {});
+        let result = integrate(&BreaksDown, 0.0, &mut x, 1.0, 0.1, &mut (), |_, _| {});
         let Err(IntegrationError::NotFinite { time }) = result else {
             panic!("{result:?}");
         };

@@ -36,6 +36,7 @@ use super::suspension::{
     SERIES_COUNT,
 };
 use super::wheel_rail::{InvalidSample, WheelRailContact};
+pub use super::wheelset::NormalForceStart;
 use super::wheelset::{
     self, WheelContact, WheelsetFailure, WheelsetMotion, WheelsetProperties, WheelsetSolution,
 };
@@ -411,6 +412,8 @@ struct EvaluationPoint<'a> {
     track: &'a BodyTrack,
     /// The rails under the wheelsets, `None` on the design track.
     rails: Option<&'a [RailMotion; 4]>,
+    /// Where the normal-force iterations start.
+    start: &'a NormalForceStart,
 }
 
 /// The track quantities at the bodies, with the sine and cosine of the cant at each.
@@ -619,9 +622,11 @@ impl VehicleModel {
         self.parameters.total_mass() * self.parameters.gravity
     }
 
-    /// The right-hand side: writes `ẋ = f(t, x, u)` into `derivatives`. A pure function of its
-    /// arguments (bit for bit reproducible, and the same on every processor whichever
-    /// instructions it runs with: see `InstructionSet`); allocates nothing.
+    /// The right-hand side: writes `ẋ = f(t, x, u)` into `derivatives`, with every wheel's
+    /// normal-force iteration started from the static load. A pure function of its arguments
+    /// (bit for bit reproducible, and the same on every processor whichever instructions it
+    /// runs with: see `InstructionSet`); allocates nothing. The linearisations use it, so that
+    /// their finite differences see a function of the state alone.
     pub fn derivatives(
         &self,
         time: f64,
@@ -629,7 +634,40 @@ impl VehicleModel {
         inputs: &Inputs,
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
-        self.derivatives_with(self.instruction_set, time, state, inputs, derivatives)
+        let mut start = NormalForceStart::default();
+        self.derivatives_with(
+            self.instruction_set,
+            time,
+            state,
+            inputs,
+            &mut start,
+            derivatives,
+        )
+    }
+
+    /// [`VehicleModel::derivatives`] with the normal-force iterations started from `start`
+    /// (see [`NormalForceStart`]), which on success becomes this evaluation's last iterates,
+    /// the start for the next evaluation (on failure it is left as it was). Started from the
+    /// previous evaluation of an integration, the iteration takes about two Newton steps
+    /// instead of three (`docs/performance.md`). The derivatives differ from those of any
+    /// other start by no more than the accuracy of the normal forces through the equations
+    /// of motion; a pure function of its arguments like [`VehicleModel::derivatives`].
+    pub fn derivatives_from(
+        &self,
+        time: f64,
+        state: &State,
+        inputs: &Inputs,
+        start: &mut NormalForceStart,
+        derivatives: &mut State,
+    ) -> Result<(), ModelFailure> {
+        self.derivatives_with(
+            self.instruction_set,
+            time,
+            state,
+            inputs,
+            start,
+            derivatives,
+        )
     }
 
     /// The instructions [`VehicleModel::derivatives`] runs with on this processor.
@@ -637,7 +675,7 @@ impl VehicleModel {
         self.instruction_set
     }
 
-    /// [`VehicleModel::derivatives`] with the instructions `instruction_set`.
+    /// [`VehicleModel::derivatives_from`] with the instructions `instruction_set`.
     #[inline(always)]
     pub(crate) fn derivatives_with(
         &self,
@@ -645,21 +683,27 @@ impl VehicleModel {
         time: f64,
         state: &State,
         inputs: &Inputs,
+        start: &mut NormalForceStart,
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
         match instruction_set {
-            InstructionSet::Baseline => {
-                self.derivatives_inline(InstructionSet::Baseline, time, state, inputs, derivatives)
-            }
+            InstructionSet::Baseline => self.derivatives_inline(
+                InstructionSet::Baseline,
+                time,
+                state,
+                inputs,
+                start,
+                derivatives,
+            ),
             #[cfg(target_arch = "x86_64")]
             // SAFETY: the proof `present` exists only where the processor has both.
             InstructionSet::Avx2Fma(present) => unsafe {
-                self.derivatives_avx2_fma(present, time, state, inputs, derivatives)
+                self.derivatives_avx2_fma(present, time, state, inputs, start, derivatives)
             },
         }
     }
 
-    /// [`VehicleModel::derivatives`] compiled with AVX2 and FMA.
+    /// [`VehicleModel::derivatives_from`] compiled with AVX2 and FMA.
     ///
     /// # Safety
     /// The processor must have AVX2 and FMA.
@@ -671,13 +715,14 @@ impl VehicleModel {
         time: f64,
         state: &State,
         inputs: &Inputs,
+        start: &mut NormalForceStart,
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
         let instruction_set = InstructionSet::Avx2Fma(present);
-        self.derivatives_inline(instruction_set, time, state, inputs, derivatives)
+        self.derivatives_inline(instruction_set, time, state, inputs, start, derivatives)
     }
 
-    /// The body of [`VehicleModel::derivatives`], inlined (with what it calls) into each
+    /// The body of [`VehicleModel::derivatives_from`], inlined (with what it calls) into each
     /// instruction set's entry point, so that all of it is compiled for that set.
     #[inline(always)]
     fn derivatives_inline(
@@ -686,6 +731,7 @@ impl VehicleModel {
         time: f64,
         state: &State,
         inputs: &Inputs,
+        start: &mut NormalForceStart,
         derivatives: &mut State,
     ) -> Result<(), ModelFailure> {
         let mut lookups = [ContactOnRails::default(); 4];
@@ -695,20 +741,37 @@ impl VehicleModel {
             time,
             state,
             inputs,
+            start,
             derivatives,
             &mut lookups,
             &mut wheelsets,
-        )
-        .map(|_| ())
+        )?;
+        for (cube_roots, solution) in start.cube_roots.iter_mut().zip(&wheelsets) {
+            *cube_roots = solution.last_iterate;
+        }
+        Ok(())
     }
 
     /// Normal forces, creepages, creep forces, Q/P and wheel unloading of every wheel, and the
-    /// aerodynamic loads, at the state `state`.
+    /// aerodynamic loads, at the state `state`, with the normal-force iterations started from
+    /// the static load (as [`VehicleModel::derivatives`]).
     pub fn diagnostics(
         &self,
         time: f64,
         state: &State,
         inputs: &Inputs,
+    ) -> Result<Diagnostics, ModelFailure> {
+        self.diagnostics_from(time, state, inputs, &NormalForceStart::default())
+    }
+
+    /// [`VehicleModel::diagnostics`] with the normal-force iterations started from `start`
+    /// (as [`VehicleModel::derivatives_from`]; the start it would leave is not kept).
+    pub fn diagnostics_from(
+        &self,
+        time: f64,
+        state: &State,
+        inputs: &Inputs,
+        start: &NormalForceStart,
     ) -> Result<Diagnostics, ModelFailure> {
         let mut derivatives = [0.0; STATE_COUNT];
         let mut lookups = [ContactOnRails::default(); 4];
@@ -718,6 +781,7 @@ impl VehicleModel {
             time,
             state,
             inputs,
+            start,
             &mut derivatives,
             &mut lookups,
             &mut wheelsets,
@@ -902,14 +966,15 @@ impl VehicleModel {
     }
 
     /// Writes the derivatives into `out`, the contacts and the solved wheelsets into `lookups`
-    /// and `wheelsets`; returns the aerodynamic loads. Three stages: the coordinates of
+    /// and `wheelsets`, with the normal-force iterations started from `start`; returns the
+    /// aerodynamic loads. Three stages: the coordinates of
     /// every body ([`VehicleModel::gather_coordinates`]), the suspension and aerodynamic
     /// forces and the accelerations of the frames and the car body they give
     /// ([`VehicleModel::body_accelerations`], Eqs. (A3)–(A9)), and the wheelsets with their
     /// contact forces ([`VehicleModel::solve_wheelsets`], Eqs. (A1), (A2)).
     #[inline(always)]
-    // The instruction set, the point and three outputs written in place (no copies of the
-    // contact records between the stages).
+    // The instruction set, the point, the start and three outputs written in place (no
+    // copies of the contact records between the stages).
     #[allow(clippy::too_many_arguments)]
     fn evaluate(
         &self,
@@ -917,6 +982,7 @@ impl VehicleModel {
         time: f64,
         state: &State,
         inputs: &Inputs,
+        start: &NormalForceStart,
         out: &mut State,
         lookups: &mut [ContactOnRails; 4],
         wheelsets: &mut [WheelsetSolution; 4],
@@ -937,6 +1003,7 @@ impl VehicleModel {
             inputs,
             track: &track,
             rails,
+            start,
         };
         let mut suspension_inputs = SuspensionInputs::zero();
         self.gather_coordinates(&at, lookups, &mut suspension_inputs)?;
@@ -1138,6 +1205,7 @@ impl VehicleModel {
                     forces[base + coordinate::PHI],
                     forces[base + coordinate::PSI],
                 ],
+                start: at.start.cube_roots[i],
             }
         };
         // Written out, not `from_fn`: the closure then stays inlined.

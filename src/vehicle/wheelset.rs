@@ -94,6 +94,32 @@ fn converges_quadratically(size: f64, previous: f64, tolerance: f64, asymptotic:
         && size * size * size < QUADRATIC_MARGIN * tolerance * previous * previous
 }
 
+/// Where the four wheelsets' normal-force iterations start (Newton's method on the paper's
+/// Eq. (10), see the module docs): the cube roots N^{1/3} of the left and right wheels'
+/// normal forces, by wheelset, N^{1/3}.
+///
+/// [`VehicleModel::derivatives_from`](crate::vehicle::model::VehicleModel::derivatives_from) starts from it and leaves in it the last iterates of its
+/// own iterations, the start for the next evaluation nearby in time; an integration hands it
+/// from each evaluation to the next ([`crate::solve::OdeSystem::Start`]) and a simulation keeps
+/// it with its state. A cube root that is zero (the default), not finite or above
+/// [`NormalForceStart::MAX_CUBE_ROOT`] in magnitude starts that wheel from the static load,
+/// as [`VehicleModel::derivatives`](crate::vehicle::model::VehicleModel::derivatives) starts every wheel; so every value is a valid start, and
+/// each gives the same normal forces to within the iteration's accuracy
+/// (max(tolerance, round-off), `docs/performance.md`). A lifting wheel's iterate may be
+/// negative (its unconstrained solution; the lifted wheelset is then solved from the static
+/// load).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NormalForceStart {
+    /// N^{1/3} of the left and right wheel of wheelsets 1–4.
+    pub cube_roots: [[f64; 2]; 4],
+}
+
+impl NormalForceStart {
+    /// Largest magnitude of a cube root that is used as a start, N^{1/3}: that of the largest
+    /// normal force the creep law takes, [`crate::contact::creep::MAX_NORMAL_LOAD_N`].
+    pub const MAX_CUBE_ROOT: f64 = 1.0e3;
+}
+
 /// Constant properties of a wheelset in the model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct WheelsetProperties {
@@ -170,6 +196,9 @@ pub(crate) struct WheelsetMotion<'a> {
     /// Suspension generalized forces on (y, z, φ, ψ) of the wheelset, changes from the static
     /// state (N, N, N·m, N·m).
     pub suspension: [f64; 4],
+    /// Where the normal-force iteration starts: N^{1/3} of the left and right wheel (see
+    /// [`NormalForceIteration::start`]).
+    pub start: [f64; 2],
 }
 
 /// The solved contact of one wheel.
@@ -207,6 +236,9 @@ pub struct WheelsetSolution {
     pub wheels: [WheelContact; 2],
     /// Newton iterations used for the normal forces.
     pub iterations: usize,
+    /// N^{1/3} of the left and right wheel at the last iterate of the two-wheel Newton
+    /// iteration (a lifting wheel's may be negative): the start of the next evaluation's.
+    pub last_iterate: [f64; 2],
 }
 
 /// Why a wheelset could not be solved.
@@ -419,9 +451,21 @@ struct NormalForceIteration {
 }
 
 impl NormalForceIteration {
-    fn start(properties: &WheelsetProperties) -> Self {
+    /// The iteration from the cube roots `start` (N^{1/3} of the left and right wheel); a
+    /// wheel whose start is zero, not finite or above
+    /// [`NormalForceStart::MAX_CUBE_ROOT`]
+    /// in magnitude starts from the static load.
+    #[inline(always)]
+    fn start(properties: &WheelsetProperties, start: [f64; 2]) -> Self {
+        let from = |cube_root: f64| {
+            if cube_root != 0.0 && cube_root.abs() <= NormalForceStart::MAX_CUBE_ROOT {
+                cube_root
+            } else {
+                properties.static_normal_force_cube_root
+            }
+        };
         Self {
-            cube_roots: [properties.static_normal_force_cube_root; 2],
+            cube_roots: start.map(from),
             last_correction: f64::INFINITY,
         }
     }
@@ -1266,8 +1310,12 @@ pub(crate) fn solve_all(
                 Err(failure) => Status::Failed(failure),
             };
         }
+        let mut starts = [[0.0; 2]; LOCKSTEP];
+        for (start, motion) in starts.iter_mut().zip(motions) {
+            *start = motion.start;
+        }
         let mut lockstep = Lockstep {
-            states: [NormalForceIteration::start(properties); LOCKSTEP],
+            states: starts.map(|start| NormalForceIteration::start(properties, start)),
             converged: [Converged::default(); LOCKSTEP],
             status,
         };
@@ -1286,9 +1334,12 @@ pub(crate) fn solve_all(
         } = &lockstep;
         for (k, (motion, solution)) in motions.iter().zip(solutions).enumerate() {
             let failure = match status[k] {
-                Status::Converged => wheelsets[k]
-                    .finish(properties, motion, &converged[k], solution)
-                    .err(),
+                Status::Converged => {
+                    solution.last_iterate = states[k].cube_roots;
+                    wheelsets[k]
+                        .finish(properties, motion, &converged[k], solution)
+                        .err()
+                }
                 Status::Pending => Some(WheelsetFailure::NotConverged {
                     correction: states[k].last_correction,
                 }),
