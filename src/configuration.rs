@@ -475,8 +475,9 @@ mod tests {
 
     /// From any start the accepted normal forces are within the tolerance of the converged
     /// ones: from the iterates an evaluation half an RK4 step earlier along the motion leaves
-    /// (the start an integration hands on), and from starts scattered from a third to three
-    /// times those cube roots, of either sign, on the states of the test above. The start
+    /// (the start an integration hands on), from starts scattered from a third to three times
+    /// those cube roots, of either sign, and from far starts (N of 10⁻³⁰⁰ N and ±10⁹ N), on
+    /// the states of the test above. The start
     /// handed on saves iterations: fewer than three quarters of the static start's.
     #[test]
     fn every_start_gives_the_normal_forces_to_the_tolerance_and_the_nearby_one_saves_iterations() {
@@ -513,9 +514,13 @@ mod tests {
                     })
                 }),
             };
+            // Far starts: N of 10⁻³⁰⁰ N, of 10⁹ N, and a lifting wheel's 10⁹ N below zero.
+            let far = |cube_root: f64| NormalForceStart {
+                cube_roots: [[cube_root, -cube_root]; 4],
+            };
             compared += 1;
             lifted += assert_within_tolerance(case, &cold, &reference, tolerance);
-            for start in [nearby, scattered] {
+            for start in [nearby, scattered, far(1e-100), far(1e3), far(-1e3)] {
                 let accepted = model
                     .diagnostics_from(0.0, &state, &inputs, &start)
                     .unwrap_or_else(|failure| panic!("state {case} from {start:?}: {failure}"));

@@ -8,8 +8,9 @@
 //! exactly. This is the paper's Eq. (10) with its dependence on the accelerations resolved
 //! rather than iterated. The creep forces depend on N (Kalker's coefficients ∝ N^{2/3}, N,
 //! N^{4/3}; saturation μN), so N is found by Newton's method on the two normal forces, starting
-//! from the solution with the creep forces at the static wheel load (the right-hand side is a
-//! pure function of the state). The accepted result is the linearised update of the last
+//! from the cube roots the caller passes in ([`NormalForceStart`]: in an integration the
+//! previous evaluation's last iterates, otherwise the static wheel load), so that the
+//! right-hand side is a pure function of the state and that start. The accepted result is the linearised update of the last
 //! iterate, N + ΔN with the creep forces moved along their derivatives, whose error is of
 //! second order in ΔN; so the iteration can stop once Newton's quadratic rate puts that error
 //! below the tolerance (`converges_quadratically`), one iteration before the correction itself
