@@ -477,10 +477,10 @@ mod tests {
     /// ones: from the iterates an evaluation half an RK4 step earlier along the motion leaves
     /// (the start an integration hands on), from starts scattered from a third to three times
     /// those cube roots, of either sign, and from far starts (N of 10⁻³⁰⁰ N and ±10⁹ N), on
-    /// the states of the test above. The start
-    /// handed on saves iterations: fewer than three quarters of the static start's.
+    /// the states of the test above (what the start saves is measured along a motion, in
+    /// `tests/vehicle_dynamics.rs`).
     #[test]
-    fn every_start_gives_the_normal_forces_to_the_tolerance_and_the_nearby_one_saves_iterations() {
+    fn every_start_gives_the_normal_forces_to_the_tolerance() {
         let model = Configuration::default()
             .build_model(std::path::Path::new("."))
             .unwrap();
@@ -525,6 +525,43 @@ mod tests {
                     .diagnostics_from(0.0, &state, &inputs, &start)
                     .unwrap_or_else(|failure| panic!("state {case} from {start:?}: {failure}"));
                 assert_within_tolerance(case, &accepted, &reference, tolerance);
+            }
+        }
+        assert!(compared > 300, "{compared} states compared");
+        assert!(lifted > 0, "no wheel lifted");
+    }
+
+    /// On the paper's curve, the right-hand side with the constant curve offsets folded into
+    /// the suspension's map is that with the offsets evaluated at every right-hand side (the
+    /// transition's path) to the accuracy of the normal forces, on the 400 states above (the
+    /// folding changes the suspension forces at round-off, the iteration accepts within its
+    /// tolerance): wheel forces within twice the tolerance, every derivative within 10⁻⁶ of
+    /// its size.
+    #[test]
+    fn the_folded_curve_offsets_give_the_right_hand_side_of_the_evaluated_ones() {
+        let model = Configuration::default()
+            .build_model(std::path::Path::new("."))
+            .unwrap();
+        let tolerance = model.normal_force_tolerance();
+        let evaluated = model.clone().with_curve_offsets_per_evaluation();
+        let (mut compared, mut lifted) = (0, 0);
+        for (case, (state, inputs)) in wheelset_states(7).enumerate() {
+            let (mut folded_rates, mut evaluated_rates) = ([0.0; STATE_COUNT], [0.0; STATE_COUNT]);
+            let (Ok(folded), Ok(reference), Ok(()), Ok(())) = (
+                model.diagnostics(0.0, &state, &inputs),
+                evaluated.diagnostics(0.0, &state, &inputs),
+                model.derivatives(0.0, &state, &inputs, &mut folded_rates),
+                evaluated.derivatives(0.0, &state, &inputs, &mut evaluated_rates),
+            ) else {
+                continue;
+            };
+            compared += 1;
+            lifted += assert_within_tolerance(case, &folded, &reference, 2.0 * tolerance);
+            for (k, (a, b)) in folded_rates.iter().zip(&evaluated_rates).enumerate() {
+                assert!(
+                    (a - b).abs() <= 1e-6 * (b.abs() + 1.0),
+                    "state {case}, derivative {k}: {a} against {b}"
+                );
             }
         }
         assert!(compared > 300, "{compared} states compared");

@@ -32,8 +32,8 @@ use super::parameters::{ParameterError, VehicleParameters};
 use super::rails::{self, ContactOnRails};
 use super::state::{index, State, STATE_COUNT, STATE_TABLE};
 use super::suspension::{
-    coordinate, curve_offsets, Coordinates, Suspension, SuspensionInputs, COORDINATE_COUNT,
-    SERIES_COUNT,
+    coordinate, curve_offsets, uniform_curve_offsets, Coordinates, Suspension, SuspensionInputs,
+    UniformCurveMap, COORDINATE_COUNT, SERIES_COUNT,
 };
 use super::wheel_rail::{InvalidSample, WheelRailContact};
 pub use super::wheelset::NormalForceStart;
@@ -379,6 +379,16 @@ impl RigidBody {
     }
 }
 
+/// What a track that is the same everywhere (straight or circular) gives every evaluation,
+/// prepared once: the track quantities at the bodies with the sine and cosine of the cant, and
+/// the suspension's map with the constant curve offsets folded in.
+#[derive(Debug, Clone)]
+struct UniformTrack {
+    points: VehicleTrackPoints,
+    trig: (f64, f64),
+    curve_map: UniformCurveMap,
+}
+
 /// The vehicle model: parameters, suspension, contact, track and aerodynamics, prepared once.
 #[derive(Debug, Clone)]
 pub struct VehicleModel {
@@ -392,9 +402,9 @@ pub struct VehicleModel {
     frame: RigidBody,
     car_body: RigidBody,
     static_wheel_load: f64,
-    /// The track quantities of every body on a track that is the same everywhere (straight or
-    /// circular), with the sine and cosine of its cant; `None` on a transition.
-    uniform_track: Option<(TrackPoint, (f64, f64))>,
+    /// The track on a track that is the same everywhere (straight or circular); `None` on a
+    /// transition.
+    uniform_track: Option<UniformTrack>,
     /// The rails' irregularity, `None` on the design track.
     irregularity: Option<TrackIrregularity>,
     /// The instructions the right-hand side runs with on this processor.
@@ -480,8 +490,27 @@ impl VehicleModel {
         };
         let uniform_track = match track {
             Track::Straight | Track::Circular(_) => {
-                let point = track.point(0.0, 1.0, 0.0);
-                Some((point, wheelset::cant_sin_cos(point.cant)))
+                // Every body sees the same point and the same curve offsets at any s and speed.
+                let (secondary_half_length, primary_half_length) = (
+                    parameters.secondary.half_bogie_distance,
+                    parameters.primary.half_wheelbase,
+                );
+                let points =
+                    track.vehicle_points(0.0, 1.0, 0.0, secondary_half_length, primary_half_length);
+                let at_unit_speed = curve_offsets(
+                    &track,
+                    0.0,
+                    1.0,
+                    &points,
+                    secondary_half_length,
+                    primary_half_length,
+                );
+                Some(UniformTrack {
+                    points,
+                    trig: wheelset::cant_sin_cos(points.car_body.cant),
+                    curve_map: suspension
+                        .fold_uniform_curve(&uniform_curve_offsets(&at_unit_speed)),
+                })
             }
             Track::Transition(_) => None,
         };
@@ -507,6 +536,14 @@ impl VehicleModel {
     #[cfg(test)]
     pub(crate) fn normal_force_tolerance(&self) -> f64 {
         self.wheelset.tolerance
+    }
+
+    /// The model with the curve offsets evaluated at every right-hand side also on a straight
+    /// or circular track, as on a transition: the reference of the folded offsets' test.
+    #[cfg(test)]
+    pub(crate) fn with_curve_offsets_per_evaluation(mut self) -> Self {
+        self.uniform_track = None;
+        self
     }
 
     /// The model with the normal-force iteration's tolerance `tolerance`, N: the tests'
@@ -908,44 +945,20 @@ impl VehicleModel {
 
     /// The track quantities at the bodies for the car body at `s` (as
     /// [`Track::vehicle_points`]), with the sine and cosine of the cant at each body. On a
-    /// straight or circular track every body sees the same point, computed once in
-    /// [`VehicleModel::new`]; only the relative tangent yaw angles depend on `s`.
+    /// straight or circular track they do not depend on `s`: every body sees the same point,
+    /// and the relative tangent yaw angles are those of the circle, all computed once in
+    /// [`VehicleModel::new`].
     #[inline(always)]
     fn body_track(&self, s: f64, speed: f64, speed_rate: f64) -> BodyTrack {
         let secondary_half_length = self.parameters.secondary.half_bogie_distance;
         let primary_half_length = self.parameters.primary.half_wheelbase;
-        match self.uniform_track {
-            Some((point, trig)) => {
-                let track = &self.track;
-                let frames = [s + secondary_half_length, s - secondary_half_length];
-                let wheelset_yaw = |wheelset: usize| {
-                    let frame = frames[wheelset / 2];
-                    let ahead = if wheelset.is_multiple_of(2) {
-                        primary_half_length
-                    } else {
-                        -primary_half_length
-                    };
-                    track.relative_tangent_yaw(frame + ahead, frame)
-                };
-                BodyTrack {
-                    points: VehicleTrackPoints {
-                        car_body: point,
-                        frames: [point; 2],
-                        wheelsets: [point; 4],
-                        // Written out, not `map`: the closure then stays inlined.
-                        wheelset_yaw_offsets: [
-                            wheelset_yaw(0),
-                            wheelset_yaw(1),
-                            wheelset_yaw(2),
-                            wheelset_yaw(3),
-                        ],
-                        frame_yaw_offsets: frames.map(|frame| track.relative_tangent_yaw(frame, s)),
-                    },
-                    car_body: trig,
-                    frames: [trig; 2],
-                    wheelsets: [trig; 4],
-                }
-            }
+        match &self.uniform_track {
+            Some(uniform) => BodyTrack {
+                points: uniform.points,
+                car_body: uniform.trig,
+                frames: [uniform.trig; 2],
+                wheelsets: [uniform.trig; 4],
+            },
             None => {
                 let points = self.track.vehicle_points(
                     s,
@@ -1087,7 +1100,9 @@ impl VehicleModel {
     /// The suspension forces on every body with the aerodynamic loads on the car body (into
     /// `forces`, returned loads), and from them the derivatives of the positions, the
     /// accelerations of the frames and the car body, the rates of the series points and the
-    /// distance travelled (into `out`).
+    /// distance travelled (into `out`). On a straight or circular track the curve offsets are
+    /// constant and folded into the suspension's map (`UniformTrack`); on a transition they
+    /// are evaluated at the car body's arc length.
     #[inline(always)]
     fn body_accelerations(
         &self,
@@ -1101,18 +1116,31 @@ impl VehicleModel {
         let speed_rate = inputs.speed_rate;
         let gravity = self.parameters.gravity;
         let points = &body_track.points;
-        let curve = curve_offsets(
-            &self.track,
-            state[index::DISTANCE],
-            speed,
-            points,
-            self.parameters.secondary.half_bogie_distance,
-            self.parameters.primary.half_wheelbase,
-        );
-        suspension_inputs.set_curve(&curve);
         let mut series_rates = [0.0; SERIES_COUNT];
-        self.suspension
-            .forces_with_massless_series(suspension_inputs, forces, &mut series_rates);
+        match &self.uniform_track {
+            Some(uniform) => Suspension::forces_on_uniform_curve(
+                &uniform.curve_map,
+                suspension_inputs,
+                forces,
+                &mut series_rates,
+            ),
+            None => {
+                let curve = curve_offsets(
+                    &self.track,
+                    state[index::DISTANCE],
+                    speed,
+                    points,
+                    self.parameters.secondary.half_bogie_distance,
+                    self.parameters.primary.half_wheelbase,
+                );
+                suspension_inputs.set_curve(&curve);
+                self.suspension.forces_with_massless_series(
+                    suspension_inputs,
+                    forces,
+                    &mut series_rates,
+                );
+            }
+        }
 
         let aero = self
             .aero

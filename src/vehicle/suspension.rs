@@ -350,6 +350,9 @@ const OFFSET_FIELDS: usize = 6;
 const MAP_INPUT_COUNT: usize =
     COORDINATE_COUNT + BODY_COORDINATE_COUNT + OFFSET_FIELDS * PAIR_COUNT;
 
+/// Index of the first curve-offset input of [`MasslessSeriesMap`].
+const OFFSET_START: usize = COORDINATE_COUNT + BODY_COORDINATE_COUNT;
+
 /// Outputs of [`MasslessSeriesMap`]: the body forces, then the series rates.
 const MAP_OUTPUT_COUNT: usize = BODY_COORDINATE_COUNT + SERIES_COUNT;
 
@@ -429,7 +432,7 @@ impl SuspensionInputs {
     /// The curve offsets of the connected pairs.
     #[inline]
     pub fn set_curve(&mut self, curve: &CurveOffsets) {
-        let offsets = &mut self.0[COORDINATE_COUNT + BODY_COORDINATE_COUNT..MAP_INPUT_COUNT];
+        let offsets = &mut self.0[OFFSET_START..MAP_INPUT_COUNT];
         for (fields, pair) in offsets.chunks_exact_mut(OFFSET_FIELDS).zip(curve) {
             fields.copy_from_slice(&[
                 pair.lateral,
@@ -498,6 +501,37 @@ impl MasslessSeriesMap {
         map
     }
 
+    /// The map with the curve-offset columns folded into one: the response to the constant
+    /// offsets `curve` becomes the column of input [`OFFSET_START`] (held at 1); the other
+    /// offset inputs are no longer read.
+    fn fold_curve(&self, curve: &CurveOffsets) -> Self {
+        let mut offsets = SuspensionInputs::zero();
+        offsets.set_curve(curve);
+        let mut folded = Self {
+            row_start: vec![0],
+            ..Self::default()
+        };
+        for range in self.row_start.windows(2) {
+            let mut bias = 0.0;
+            for entry in &self.entries[range[0]..range[1]] {
+                let column = usize::from(entry.column);
+                if column < OFFSET_START {
+                    folded.entries.push(*entry);
+                } else {
+                    bias += entry.value * offsets.0[column];
+                }
+            }
+            if bias != 0.0 {
+                folded.entries.push(MapEntry {
+                    value: bias,
+                    column: OFFSET_START as u8,
+                });
+            }
+            folded.row_start.push(folded.entries.len());
+        }
+        folded
+    }
+
     /// The outputs at `inputs`.
     #[inline(always)]
     fn apply(&self, inputs: &[f64; PADDED_INPUT_COUNT]) -> [f64; MAP_OUTPUT_COUNT] {
@@ -515,6 +549,26 @@ impl MasslessSeriesMap {
         }
         outputs
     }
+}
+
+/// The suspension's compiled map on a track that is the same everywhere (straight or
+/// circular), with its constant curve offsets folded into a bias (see
+/// [`Suspension::fold_uniform_curve`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UniformCurveMap(MasslessSeriesMap);
+
+/// The curve offsets on a track that is the same everywhere (straight or circular), from those
+/// `evaluated` at any arc length and speed: their rates set to zero. On a circle of curvature
+/// κ the yaw α of a pair l apart is −κ·l, so the versine's rate V·(α + κ·l) vanishes, and so
+/// do the yaw rate V·(κ_parent − κ_child) and the cant rates; what `curve_offsets` computes
+/// for them is the round-off of those differences (about 1e-19 at unit speed).
+pub fn uniform_curve_offsets(evaluated: &CurveOffsets) -> CurveOffsets {
+    evaluated.map(|pair| PairOffsets {
+        lateral_rate: 0.0,
+        yaw_rate: 0.0,
+        roll_rate: 0.0,
+        ..pair
+    })
 }
 
 /// The assembled suspension of the vehicle (primary, secondary, lateral and yaw dampers).
@@ -745,7 +799,39 @@ impl Suspension {
         forces: &mut Coordinates,
         series_rates: &mut [f64; SERIES_COUNT],
     ) {
-        let outputs = self.massless.apply(&inputs.0);
+        Self::write_outputs(&self.massless.apply(&inputs.0), forces, series_rates);
+    }
+
+    /// The map of [`Suspension::forces_with_massless_series`] on a track that is the same
+    /// everywhere, whose curve offsets are the constant `curve` (see [`uniform_curve_offsets`]):
+    /// their response is folded into one bias term, so that the offsets need not be evaluated
+    /// or multiplied at every right-hand side (issue 18).
+    pub fn fold_uniform_curve(&self, curve: &CurveOffsets) -> UniformCurveMap {
+        UniformCurveMap(self.massless.fold_curve(curve))
+    }
+
+    /// [`Suspension::forces_with_massless_series`] with the constant curve offsets folded into
+    /// `map`; the offset inputs of `inputs` are overwritten. The same forces as with the
+    /// offsets set, but for the order of the floating-point operations.
+    #[inline(always)]
+    pub fn forces_on_uniform_curve(
+        map: &UniformCurveMap,
+        inputs: &mut SuspensionInputs,
+        forces: &mut Coordinates,
+        series_rates: &mut [f64; SERIES_COUNT],
+    ) {
+        inputs.0[OFFSET_START] = 1.0;
+        Self::write_outputs(&map.0.apply(&inputs.0), forces, series_rates);
+    }
+
+    /// The map's `outputs` into the body forces (the series entries set to zero, the net force
+    /// on a massless point) and the series rates.
+    #[inline(always)]
+    fn write_outputs(
+        outputs: &[f64; MAP_OUTPUT_COUNT],
+        forces: &mut Coordinates,
+        series_rates: &mut [f64; SERIES_COUNT],
+    ) {
         forces[..BODY_COORDINATE_COUNT].copy_from_slice(&outputs[..BODY_COORDINATE_COUNT]);
         forces[BODY_COORDINATE_COUNT..].fill(0.0);
         series_rates.copy_from_slice(&outputs[BODY_COORDINATE_COUNT..]);
@@ -899,5 +985,72 @@ mod tests {
             assert!((a - b).abs() <= 1e-9 * (b.abs() + 1.0), "{a} vs {b}");
         }
         assert_eq!(suspension.elements.len(), ELEMENT_COUNT);
+    }
+
+    /// On a circular curve (the paper's, R = 6000 m, h = 0.06 m) the curve offsets are the same
+    /// at every arc length and speed, their rates zero to round-off, and the map with them
+    /// folded in gives the forces and series rates of the map with the offsets set, to
+    /// round-off, at speeds from 0 to 120 m/s and arc lengths up to 10 km.
+    #[test]
+    fn the_folded_uniform_curve_gives_the_forces_of_its_offsets() {
+        let parameters = VehicleParameters::default();
+        let suspension = Suspension::new(&parameters);
+        let track = Track::Circular(crate::track::CurveGeometry::new(6000.0, 0.06).unwrap());
+        let (lc, lt) = (
+            parameters.secondary.half_bogie_distance,
+            parameters.primary.half_wheelbase,
+        );
+        let offsets = |s: f64, speed: f64| {
+            let points = track.vehicle_points(s, speed, 0.0, lc, lt);
+            curve_offsets(&track, s, speed, &points, lc, lt)
+        };
+        let constant = uniform_curve_offsets(&offsets(0.0, 1.0));
+        // The paper's curve: versines of about 0.05 and 6 mm.
+        assert!(constant[0].lateral.abs() > 1e-5 && constant[4].lateral.abs() > 1e-3);
+        let map = suspension.fold_uniform_curve(&constant);
+        let mut positions = [0.0; COORDINATE_COUNT];
+        let mut velocities = [0.0; COORDINATE_COUNT];
+        for j in 0..COORDINATE_COUNT {
+            positions[j] = 1e-3 * ((j * 7 % 11) as f64 - 5.0);
+            velocities[j] = 1e-2 * ((j * 5 % 13) as f64 - 6.0);
+        }
+        for (s, speed) in [(0.0, 0.0), (123.4, 37.5), (10_000.0, 120.0)] {
+            let curve = offsets(s, speed);
+            for (pair, fixed) in curve.iter().zip(&constant) {
+                let values = [
+                    (pair.lateral, fixed.lateral),
+                    (pair.yaw, fixed.yaw),
+                    (pair.roll, fixed.roll),
+                    (pair.lateral_rate, 0.0),
+                    (pair.yaw_rate, 0.0),
+                    (pair.roll_rate, 0.0),
+                ];
+                // The evaluation's round-off grows with the heading s·κ (1.8e-14 m/s at 10 km
+                // and 120 m/s); the folded offsets do not depend on s.
+                for (value, folded) in values {
+                    assert!(
+                        (value - folded).abs() <= 1e-13,
+                        "{value} vs {folded} at s = {s}"
+                    );
+                }
+            }
+            let mut inputs = SuspensionInputs::of(&positions, &velocities, &curve);
+            let (mut forces, mut rates) = ([0.0; COORDINATE_COUNT], [0.0; SERIES_COUNT]);
+            suspension.forces_with_massless_series(&inputs, &mut forces, &mut rates);
+            let (mut folded, mut folded_rates) = ([0.0; COORDINATE_COUNT], [0.0; SERIES_COUNT]);
+            Suspension::forces_on_uniform_curve(&map, &mut inputs, &mut folded, &mut folded_rates);
+            for (a, b) in folded.iter().zip(&forces) {
+                assert!(
+                    (a - b).abs() <= 1e-9 * (b.abs() + 1.0),
+                    "{a} vs {b} at {speed} m/s"
+                );
+            }
+            for (a, b) in folded_rates.iter().zip(&rates) {
+                assert!(
+                    (a - b).abs() <= 1e-12 * (b.abs() + 1.0),
+                    "{a} vs {b} at {speed} m/s"
+                );
+            }
+        }
     }
 }
