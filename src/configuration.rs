@@ -355,6 +355,20 @@ mod tests {
         assert_eq!(state, expected);
     }
 
+    /// The default model (LMA on UIC60 1:40 on the paper's curve).
+    fn default_model() -> VehicleModel {
+        Configuration::default()
+            .build_model(std::path::Path::new("."))
+            .unwrap()
+    }
+
+    /// The states' check of the tests below: `compared` states of which `lifted` wheels
+    /// lifted, both enough to say something (more than 300 states, at least one lifted wheel).
+    fn assert_enough_states(compared: usize, lifted: usize) {
+        assert!(compared > 300, "{compared} states compared");
+        assert!(lifted > 0, "no wheel lifted");
+    }
+
     /// 400 states of the wheelsets (lateral displacements growing from the centre to the
     /// flange in nine steps, lateral and yaw rates, yaw angles at random), each at a speed of
     /// 50–150 m/s and a crosswind within ±20 m/s, from the seed `seed`: from rest to flange
@@ -384,9 +398,7 @@ mod tests {
     /// curve, at speeds and crosswinds over the analyses' range.
     #[test]
     fn every_instruction_set_gives_the_same_right_hand_side_bit_for_bit() {
-        let model = Configuration::default()
-            .build_model(std::path::Path::new("."))
-            .unwrap();
+        let model = default_model();
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
         {
@@ -440,8 +452,7 @@ mod tests {
             }
         }
         // The states reach the flange and lift wheels, not only the tread.
-        assert!(evaluated > 300, "{evaluated} states evaluated");
-        assert!(lifted > 0, "no wheel lifted");
+        assert_enough_states(evaluated, lifted);
         // The warm start changed most results (else the comparison shows little).
         assert!(2 * changed > evaluated, "{changed} of {evaluated} changed");
     }
@@ -453,9 +464,7 @@ mod tests {
     /// the wheelsets' accelerations, to the same tolerance through their sensitivities.
     #[test]
     fn the_accepted_normal_forces_are_within_the_tolerance_of_the_converged_ones() {
-        let model = Configuration::default()
-            .build_model(std::path::Path::new("."))
-            .unwrap();
+        let model = default_model();
         let tolerance = model.normal_force_tolerance();
         let converged = model.clone().with_normal_force_tolerance(1e-6 * tolerance);
         let (mut compared, mut lifted) = (0, 0);
@@ -469,8 +478,7 @@ mod tests {
             compared += 1;
             lifted += assert_within_tolerance(case, &accepted, &reference, tolerance);
         }
-        assert!(compared > 300, "{compared} states compared");
-        assert!(lifted > 0, "no wheel lifted");
+        assert_enough_states(compared, lifted);
     }
 
     /// From any start the accepted normal forces are within the tolerance of the converged
@@ -481,9 +489,7 @@ mod tests {
     /// `tests/vehicle_dynamics.rs`).
     #[test]
     fn every_start_gives_the_normal_forces_to_the_tolerance() {
-        let model = Configuration::default()
-            .build_model(std::path::Path::new("."))
-            .unwrap();
+        let model = default_model();
         let tolerance = model.normal_force_tolerance();
         let converged = model.clone().with_normal_force_tolerance(1e-6 * tolerance);
         let mut random = SplitMix64::new(3);
@@ -527,8 +533,7 @@ mod tests {
                 assert_within_tolerance(case, &accepted, &reference, tolerance);
             }
         }
-        assert!(compared > 300, "{compared} states compared");
-        assert!(lifted > 0, "no wheel lifted");
+        assert_enough_states(compared, lifted);
     }
 
     /// On the paper's curve, the right-hand side with the constant curve offsets folded into
@@ -539,9 +544,7 @@ mod tests {
     /// its size.
     #[test]
     fn the_folded_curve_offsets_give_the_right_hand_side_of_the_evaluated_ones() {
-        let model = Configuration::default()
-            .build_model(std::path::Path::new("."))
-            .unwrap();
+        let model = default_model();
         let tolerance = model.normal_force_tolerance();
         let evaluated = model.clone().with_curve_offsets_per_evaluation();
         let (mut compared, mut lifted) = (0, 0);
@@ -564,8 +567,7 @@ mod tests {
                 );
             }
         }
-        assert!(compared > 300, "{compared} states compared");
-        assert!(lifted > 0, "no wheel lifted");
+        assert_enough_states(compared, lifted);
     }
 
     /// Asserts that the normal and creep forces of `accepted` are within `tolerance` of those of

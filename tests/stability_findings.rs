@@ -305,15 +305,13 @@ fn even_harmonics_are_absent_on_straight_track_and_present_on_the_curve_and_with
 
     // Straight track with the 10.7 m/s centrifugal wind: the side force makes the motion
     // asymmetric, as the cant deficiency does on the curve.
-    // Its finite cycles (from 825 km/h up, about 2 mm) are flange-contact motions at the
-    // edge of flange climb, the states on which the normal-force iteration once stalled above
-    // its tolerance (issue 18; this path now reaches them). Which of them hold is decided at
-    // round-off: before the normal-force iteration started from the previous evaluation's
-    // forces, the path's cycles at 830–890 km/h held for 60 s (`railhunt limit-cycle --pair
-    // S1002-UIC60-1in40 --case straight-crosswind-10.7 --speed 890 --duration 60`); since, the
-    // path climbs the flange at 840 km/h, and its 830 km/h cycle does within the 28 s of the
-    // record. So the record is taken on the cycle nearest 850 km/h (the middle of the stretch,
-    // as `railhunt spectrum --speed 850` takes) that holds.
+    // Its finite cycles (830–880 km/h, 1.7–1.9 mm) are flange-contact motions at the edge of
+    // flange climb, the states on which the normal-force iteration once stalled above its
+    // tolerance (issue 18; this path now reaches them). Which of them hold is decided at
+    // round-off (docs/stability.md): in session 13 the path's cycles held up to 890 km/h; with
+    // the normal-force start handed on alone the path climbed the flange at 840 km/h and its
+    // 830 km/h cycle within the 28 s of the record. So the record is taken on the cycle nearest
+    // 850 km/h (the middle of the stretch, as `railhunt spectrum --speed 850` takes) that holds.
     let mut cycles: Vec<_> = windy_result
         .path
         .upward
