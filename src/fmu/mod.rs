@@ -54,9 +54,10 @@
 //!   version byte, every input and parameter in the order of the variable list
 //!   ([`variables::LOCATIONS`], so none can be left out), and if initialized the state,
 //!   the time, the adaptive controller's memory and where the normal-force iterations start
-//!   (`NormalForceStart`, so that a restored state continues bit for bit); deserialising rebuilds the model if its
-//!   parameters differ from the instance's. A state whose parameters or inputs a set call would
-//!   refuse (not finite, outside min/max), or whose states are not finite, is refused.
+//!   (`NormalForceStart`, so that a restored state continues bit for bit); deserialising
+//!   rebuilds the model if its parameters differ from the instance's. A state whose parameters
+//!   or inputs a set call would refuse (not finite, outside min/max), or whose states or
+//!   normal-force start are not finite, is refused.
 //! - **Profile files** that are not profiles are reported by file, line and fault; nothing of
 //!   their content reaches the master's log.
 

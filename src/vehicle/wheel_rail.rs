@@ -102,7 +102,7 @@ impl fmt::Display for WheelRailError {
 impl std::error::Error for WheelRailError {}
 
 /// Cube root of [`crate::contact::creep::MAX_NORMAL_LOAD_N`] (10⁹ N).
-const MAX_NORMAL_LOAD_CUBE_ROOT: f64 = 1.0e3;
+pub(crate) const MAX_NORMAL_LOAD_CUBE_ROOT: f64 = 1.0e3;
 
 /// Geometry- and material-only factors of the creep law at one contact (see
 /// [`CreepShape::load_factors`]): `f11 = k11·N^{2/3}`, `f22 = k22·N^{2/3}`, `f23 = k23·N`,

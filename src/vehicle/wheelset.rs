@@ -10,8 +10,9 @@
 //! N^{4/3}; saturation μN), so N is found by Newton's method on the two normal forces, starting
 //! from the cube roots the caller passes in ([`NormalForceStart`]: in an integration the
 //! previous evaluation's last iterates, otherwise the static wheel load), so that the
-//! right-hand side is a pure function of the state and that start. The accepted result is the linearised update of the last
-//! iterate, N + ΔN with the creep forces moved along their derivatives, whose error is of
+//! right-hand side is a pure function of the state and that start. The accepted result is the
+//! linearised update of the last iterate, N + ΔN with the creep forces moved along their
+//! derivatives, whose error is of
 //! second order in ΔN; so the iteration can stop once Newton's quadratic rate puts that error
 //! below the tolerance (`converges_quadratically`), one iteration before the correction itself
 //! falls below it (`docs/performance.md`).
@@ -37,7 +38,7 @@ use super::instruction_set::InstructionSet;
 use super::lanes::{F64x4, Mask};
 #[cfg(target_arch = "x86_64")]
 use super::wheel_rail::CreepLanes;
-use super::wheel_rail::{CreepAtCreepages, CreepLaw};
+use super::wheel_rail::{CreepAtCreepages, CreepLaw, MAX_NORMAL_LOAD_CUBE_ROOT};
 use crate::contact::creep::{CreepForces, Creepages};
 use crate::contact::table::ContactLookup;
 use crate::track::TrackPoint;
@@ -97,18 +98,20 @@ fn converges_quadratically(size: f64, previous: f64, tolerance: f64, asymptotic:
 
 /// Where the four wheelsets' normal-force iterations start (Newton's method on the paper's
 /// Eq. (10), see the module docs): the cube roots N^{1/3} of the left and right wheels'
-/// normal forces, by wheelset, N^{1/3}.
+/// normal forces, by wheelset.
 ///
-/// [`VehicleModel::derivatives_from`](crate::vehicle::model::VehicleModel::derivatives_from) starts from it and leaves in it the last iterates of its
+/// [`VehicleModel::derivatives_from`] starts from it and leaves in it the last iterates of its
 /// own iterations, the start for the next evaluation nearby in time; an integration hands it
 /// from each evaluation to the next ([`crate::solve::OdeSystem::Start`]) and a simulation keeps
 /// it with its state. A cube root that is zero (the default), not finite or above
-/// [`NormalForceStart::MAX_CUBE_ROOT`] in magnitude starts that wheel from the static load,
-/// as [`VehicleModel::derivatives`](crate::vehicle::model::VehicleModel::derivatives) starts every wheel; so every value is a valid start, and
-/// each gives the same normal forces to within the iteration's accuracy
-/// (max(tolerance, round-off), `docs/performance.md`). A lifting wheel's iterate may be
-/// negative (its unconstrained solution; the lifted wheelset is then solved from the static
-/// load).
+/// [`NormalForceStart::MAX_CUBE_ROOT`] in magnitude starts that wheel from the static load, as
+/// [`VehicleModel::derivatives`] starts every wheel; so every value is a valid start, and each
+/// gives the same normal forces to within the iteration's accuracy (max(tolerance, round-off),
+/// `docs/performance.md`). A lifting wheel's iterate may be negative (its unconstrained
+/// solution; the lifted wheelset is then solved from the static load).
+///
+/// [`VehicleModel::derivatives_from`]: crate::vehicle::model::VehicleModel::derivatives_from
+/// [`VehicleModel::derivatives`]: crate::vehicle::model::VehicleModel::derivatives
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct NormalForceStart {
     /// N^{1/3} of the left and right wheel of wheelsets 1–4.
@@ -118,7 +121,7 @@ pub struct NormalForceStart {
 impl NormalForceStart {
     /// Largest magnitude of a cube root that is used as a start, N^{1/3}: that of the largest
     /// normal force the creep law takes, [`crate::contact::creep::MAX_NORMAL_LOAD_N`].
-    pub const MAX_CUBE_ROOT: f64 = 1.0e3;
+    pub const MAX_CUBE_ROOT: f64 = MAX_NORMAL_LOAD_CUBE_ROOT;
 }
 
 /// Constant properties of a wheelset in the model.
@@ -453,9 +456,8 @@ struct NormalForceIteration {
 
 impl NormalForceIteration {
     /// The iteration from the cube roots `start` (N^{1/3} of the left and right wheel); a
-    /// wheel whose start is zero, not finite or above
-    /// [`NormalForceStart::MAX_CUBE_ROOT`]
-    /// in magnitude starts from the static load.
+    /// wheel whose start is zero, not finite or above [`NormalForceStart::MAX_CUBE_ROOT`] in
+    /// magnitude starts from the static load.
     #[inline(always)]
     fn start(properties: &WheelsetProperties, start: [f64; 2]) -> Self {
         let from = |cube_root: f64| {
@@ -1311,12 +1313,13 @@ pub(crate) fn solve_all(
                 Err(failure) => Status::Failed(failure),
             };
         }
-        let mut starts = [[0.0; 2]; LOCKSTEP];
-        for (start, motion) in starts.iter_mut().zip(motions) {
-            *start = motion.start;
+        // Lanes beyond the chunk's wheelsets start from the static load.
+        let mut states = [NormalForceIteration::start(properties, [0.0; 2]); LOCKSTEP];
+        for (state, motion) in states.iter_mut().zip(motions) {
+            *state = NormalForceIteration::start(properties, motion.start);
         }
         let mut lockstep = Lockstep {
-            states: starts.map(|start| NormalForceIteration::start(properties, start)),
+            states,
             converged: [Converged::default(); LOCKSTEP],
             status,
         };
